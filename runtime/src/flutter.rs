@@ -99,9 +99,86 @@ pub struct FlutterAnalysis {
     pub from: f64,
     pub to: f64,
     pub trace: Trace,
+    /// Flutter points inside [from, to].
     pub flutter: Vec<FlutterPoint>,
     pub divergence: Vec<FlutterPoint>,
+    pub verdict: Verdict,
     pub warnings: Vec<String>,
+}
+
+/// What the analysis says of the flutter boundary.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Verdict {
+    /// The first flutter point is the boundary.
+    Flutter,
+    /// A mode is already unstable at the start of the sweep: the boundary
+    /// lies below it.
+    UnstableAtStart { mode: usize, damping: f64 },
+    /// No tracked mode crosses to instability in the sweep.
+    Stable,
+    /// The damping stays within round-off everywhere (e.g. near vacuum): a
+    /// neutral structure, whose sign flips of g are noise, not flutter.
+    Neutral { damping_scale: f64 },
+}
+
+/// The flutter points inside [from, to], the verdict, and the warnings of a
+/// trace (`describe` names a sweep parameter).
+pub(crate) fn conclude(
+    trace: &Trace,
+    from: f64,
+    to: f64,
+    describe: &dyn Fn(f64) -> String,
+) -> (Vec<FlutterPoint>, Verdict, Vec<String>) {
+    let mut warnings: Vec<String> = trace
+        .failures
+        .iter()
+        .map(|(p, why)| format!("no solution at {}: {why}", describe(*p)))
+        .collect();
+    for g in &trace.gaps {
+        let kind = trace.branches[g.mode - 1].kind.name();
+        warnings.push(format!(
+            "mode {} ({kind}) has no converged root at {} of {} sweep points (first at {}); it is shown as a gap there",
+            g.mode,
+            g.points,
+            trace.parameters.len(),
+            describe(g.first)
+        ));
+    }
+    for j in &trace.jumps {
+        warnings.push(format!(
+            "at {} the damping of mode {} jumps from {:.4} to {:.4} instead of crossing zero: the iteration has two solutions there (e.g. Loewy's wake near resonance); the flutter point is where the unstable one appears",
+            describe(j.parameter),
+            j.mode,
+            j.damping[0],
+            j.damping[1]
+        ));
+    }
+    for (a, b) in &trace.unresolved {
+        warnings.push(format!(
+            "the modes could not be followed between {} and {}: the sweep is too coarse there; add sweep points",
+            describe(*a),
+            describe(*b),
+        ));
+    }
+    let flutter: Vec<FlutterPoint> = trace
+        .flutter
+        .iter()
+        .filter(|f| f.speed >= from && f.speed <= to)
+        .cloned()
+        .collect();
+    let unstable = trace.unstable_at(from);
+    let verdict = if trace.is_neutral() {
+        Verdict::Neutral {
+            damping_scale: trace.damping_scale,
+        }
+    } else if let Some(&(mode, damping)) = unstable.first() {
+        Verdict::UnstableAtStart { mode, damping }
+    } else if flutter.is_empty() {
+        Verdict::Stable
+    } else {
+        Verdict::Flutter
+    };
+    (flutter, verdict, warnings)
 }
 
 /// The static aeroelastic stiffness at a sweep parameter (for divergence).
@@ -237,7 +314,7 @@ pub fn analyse(
                 // Reduced velocities 1/k covering every tracked mode over [from, to].
                 let w_hi = start.frequencies.last().copied().unwrap_or(1.0) * 1.5;
                 let w_lo = start.frequencies[0] * 0.5;
-                let lo = sweep.from.max(1e-3 * sweep.to) / (b * w_hi);
+                let lo = above_zero(sweep.from, sweep.to) / (b * w_hi);
                 let hi = sweep.to / (b * w_lo);
                 let params = geomspace(lo, hi, sweep.points.max(2) * 2);
                 let solver = KMethod {
@@ -330,16 +407,20 @@ pub fn analyse(
             )
         }
     };
-    for (p, why) in &trace.failures {
-        warnings.push(format!("no solution at sweep parameter {p:.4}: {why}"));
-    }
-    let flutter: Vec<FlutterPoint> = trace
-        .flutter
-        .iter()
-        .filter(|f| f.speed >= sweep.from && f.speed <= sweep.to)
-        .cloned()
-        .collect();
-    let divergence = divergence(&*static_stiffness, sweep.from, sweep.to, sweep.points)?;
+    let (flutter, verdict, found) = conclude(&trace, sweep.from, sweep.to, &|u| {
+        if method.is_k_type() {
+            format!("1/k = {u:.4}")
+        } else {
+            format!("{u:.2} m/s")
+        }
+    });
+    warnings.extend(found);
+    let (divergence, failed) = divergence(&*static_stiffness, sweep.from, sweep.to, sweep.points);
+    warnings.extend(
+        failed
+            .iter()
+            .map(|(u, why)| format!("divergence scan: no solution at {u:.2} m/s: {why}")),
+    );
     Ok(FlutterAnalysis {
         method,
         variable: sweep.variable,
@@ -348,20 +429,34 @@ pub fn analyse(
         trace,
         flutter,
         divergence,
+        verdict,
         warnings,
     })
 }
 
-/// Static divergence: speeds where the static aeroelastic stiffness becomes singular, i.e. where a
-/// real root of the aeroelastic system crosses zero. The count of negative
-/// real eigenvalues of the static stiffness is scanned and bracketed changes
-/// are bisected to 1e-9 relative.
+/// The start of a scan over [from, to]: `from`, or just above zero where
+/// the sweep starts at rest (the aerodynamic states of the p-type models
+/// decouple there, and 1/k = 0 has no k-method problem).
+fn above_zero(from: f64, to: f64) -> f64 {
+    if from > 0.0 {
+        from
+    } else {
+        1e-3 * to
+    }
+}
+
+/// Static divergence: speeds where the static aeroelastic stiffness becomes
+/// singular, i.e. where a real root of the aeroelastic system crosses zero.
+/// The count of negative real eigenvalues of the static stiffness is scanned
+/// over the whole sweep and every increase is bisected to 1e-9 relative (two
+/// in one step are found one by one). Points whose solve fails are skipped
+/// and returned with the reason.
 pub(crate) fn divergence(
     static_stiffness: &dyn Fn(f64) -> Result<Mat<f64>, AnalysisError>,
     from: f64,
     to: f64,
     points: usize,
-) -> Result<Vec<FlutterPoint>, AnalysisError> {
+) -> (Vec<FlutterPoint>, Vec<(f64, String)>) {
     let negatives = |u: f64| -> Result<usize, AnalysisError> {
         let s = static_stiffness(u)?;
         let e = linalg::eig_real(s.as_ref()).map_err(|e| {
@@ -374,34 +469,54 @@ pub(crate) fn divergence(
             .filter(|v| v.re < 0.0 && v.im.abs() <= 1e-9 * v.re.abs())
             .count())
     };
-    // The scan starts just above zero speed, where the aerodynamic states of
-    // the p-type models decouple and the static problem is the structure's.
-    let speeds = linspace(from.max(1e-3 * to), to, points);
     let mut out = Vec::new();
-    let mut prev = negatives(speeds[0])?;
-    for w in speeds.windows(2) {
-        let now = negatives(w[1])?;
-        if now > prev {
-            let (mut a, mut b) = (w[0], w[1]);
-            while (b - a) > 1e-9 * b {
-                let m = 0.5 * (a + b);
-                if negatives(m)? > prev {
-                    b = m;
-                } else {
-                    a = m;
+    let mut failed = Vec::new();
+    let mut prev: Option<(f64, usize)> = None;
+    for u in linspace(above_zero(from, to), to, points) {
+        match negatives(u) {
+            Ok(now) => {
+                if let Some((a, before)) = prev {
+                    if now > before {
+                        bisect_increases(&negatives, (a, before), (u, now), &mut out);
+                    }
                 }
+                prev = Some((u, now));
             }
+            Err(e) => failed.push((u, e.0)),
+        }
+    }
+    (out, failed)
+}
+
+/// Every increase of the negative-eigenvalue count between `a` and `b`,
+/// bisected to 1e-9 relative.
+fn bisect_increases(
+    negatives: &dyn Fn(f64) -> Result<usize, AnalysisError>,
+    a: (f64, usize),
+    b: (f64, usize),
+    out: &mut Vec<FlutterPoint>,
+) {
+    let m = 0.5 * (a.0 + b.0);
+    let count = match negatives(m) {
+        Ok(count) if b.0 - a.0 > 1e-9 * b.0.abs() => count,
+        // Converged, or unsolvable inside the bracket: its middle is the point.
+        _ => {
             out.push(FlutterPoint {
-                speed: 0.5 * (a + b),
+                speed: m,
                 frequency: 0.0,
                 mode: 0,
                 kind: ModeKind::Torsion,
                 reduced_frequency: Some(0.0),
             });
+            return;
         }
-        prev = now;
+    };
+    if count > a.1 {
+        bisect_increases(negatives, a, (m, count), out);
     }
-    Ok(out)
+    if b.1 > count {
+        bisect_increases(negatives, (m, count), b, out);
+    }
 }
 
 pub fn linspace(a: f64, b: f64, n: usize) -> Vec<f64> {

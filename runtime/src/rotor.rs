@@ -24,7 +24,8 @@ use crate::aero::{dynamic_inflow, peters_2d, strip, wagner};
 use crate::case::{Case, Kind, Sweep, SweepVariable};
 use crate::error::{AnalysisError, Error, InputError};
 use crate::flutter::{
-    divergence, linspace, reference_half_chord, FlutterAnalysis, Method, PETERS_2D_DEFAULT_STATES,
+    conclude, divergence, linspace, reference_half_chord, FlutterAnalysis, Method,
+    PETERS_2D_DEFAULT_STATES,
     TRACKED_MODES,
 };
 use crate::model::{rad_s_to_rpm, rpm_to_rad_s, Model};
@@ -37,7 +38,6 @@ use crate::solver::pk_method::PkMethod;
 use crate::solver::{trace, Root, RootSolver, StartModes, Trace};
 use faer::{c64, Mat};
 use std::f64::consts::{FRAC_PI_2, PI};
-use std::sync::Mutex;
 
 /// Blades in the inflow models' blade sum: the thesis's equations are those
 /// of one blade frozen at ψ = 90° (Q = 1 in [`inflow::blade_sum`]).
@@ -169,7 +169,6 @@ struct HarmonicRotor<'a> {
     aero: &'a RotorStrip<'a>,
     start: &'a StartModes,
     pk: bool,
-    unconverged: &'a Mutex<Vec<(f64, usize)>>,
 }
 
 impl RootSolver for HarmonicRotor<'_> {
@@ -199,7 +198,6 @@ impl RootSolver for HarmonicRotor<'_> {
                 stiffness: &s.stiffness,
                 aero: self.aero,
                 start: self.start,
-                unconverged: self.unconverged,
             }
             .roots(parameter, hint)
         }
@@ -402,7 +400,6 @@ pub fn analyse(
     let rho = case.air_density;
     let b = reference_half_chord(case);
     let radius = case.span.tip;
-    let unconverged = Mutex::new(Vec::new());
     let harmonic_method = matches!(
         method,
         Method::TheodorsenK | Method::TheodorsenPk | Method::LoewyK
@@ -469,7 +466,6 @@ pub fn analyse(
         aero,
         start: &start,
         pk: method == Method::TheodorsenPk,
-        unconverged: &unconverged,
     });
     let p_solver = p_aero.as_deref().map(|aero| PMethod {
         aero,
@@ -487,24 +483,8 @@ pub fn analyse(
         radius,
     };
     let trace: Trace = trace(&solver, &params, &start);
-    for (p, why) in &trace.failures {
-        warnings.push(format!("no solution at {}: {why}", describe(operating, *p)));
-    }
-    if let Ok(u) = unconverged.lock() {
-        if let Some((p, mode)) = u.first() {
-            warnings.push(format!(
-                "the modified k iteration did not converge in {} mode-point solve(s) (first: mode {mode} at {}); those roots are left out",
-                u.len(),
-                describe(operating, *p)
-            ));
-        }
-    }
-    let flutter: Vec<_> = trace
-        .flutter
-        .iter()
-        .filter(|f| f.speed >= from && f.speed <= to)
-        .cloned()
-        .collect();
+    let (flutter, verdict, found) = conclude(&trace, from, to, &|p| describe(operating, p));
+    warnings.extend(found);
     if let Deficiency::Loewy { .. } = deficiency {
         for f in flutter.iter().take(1) {
             let (w, _) = operating.at(f.speed);
@@ -537,7 +517,13 @@ pub fn analyse(
             _ => Ok(model.structure(operating.at(p).0).stiffness),
         }
     };
-    let divergence = divergence(&static_stiffness, from, to, sweep.points)?;
+    let (divergence, failed) = divergence(&static_stiffness, from, to, sweep.points);
+    warnings.extend(failed.iter().map(|(p, why)| {
+        format!(
+            "divergence scan: no solution at {}: {why}",
+            describe(operating, *p)
+        )
+    }));
     Ok(FlutterAnalysis {
         method,
         variable: sweep.variable,
@@ -546,6 +532,7 @@ pub fn analyse(
         trace,
         flutter,
         divergence,
+        verdict,
         warnings,
     })
 }

@@ -81,13 +81,19 @@ pub fn mac(a: &[c64], b: &[c64]) -> f64 {
 /// damping tells them apart. Dividing by the larger frequency keeps the jump
 /// ≤ 1 in ω and finite at ω = 0. Non-finite data give [`MAX_COST`].
 pub fn pair_cost(a: &Candidate, b: &Candidate) -> f64 {
+    raw_cost(a, b).min(MAX_COST)
+}
+
+/// [`pair_cost`] without the cap; non-finite data cost far more than any
+/// finite pairing.
+fn raw_cost(a: &Candidate, b: &Candidate) -> f64 {
     let reference = a.frequency.max(b.frequency).max(f64::MIN_POSITIVE);
     let jump = ((a.frequency - b.frequency) / reference).hypot(0.5 * (a.damping - b.damping));
     let cost = (1.0 - mac(&a.shape, &b.shape)) + JUMP_WEIGHT * jump;
     if cost.is_finite() {
-        cost.min(MAX_COST)
+        cost
     } else {
-        MAX_COST
+        1e6 * MAX_COST
     }
 }
 
@@ -99,17 +105,33 @@ pub fn pair_cost(a: &Candidate, b: &Candidate) -> f64 {
 /// are modes or the best available pairing costs [`MAX_COST`] or more.
 pub fn match_roots(previous: &[Candidate], next: &[Candidate]) -> Vec<Option<usize>> {
     let refs: Vec<&Candidate> = previous.iter().collect();
-    match_refs(&refs, next)
+    assign(&refs, next, true)
+        .into_iter()
+        .map(|m| m.map(|(j, _)| j))
+        .collect()
 }
 
-fn match_refs(previous: &[&Candidate], next: &[Candidate]) -> Vec<Option<usize>> {
+/// The joint assignment of `previous` to distinct roots of `next`, with the
+/// cost of each pair. `capped`: pairs costing [`MAX_COST`] or more are no
+/// continuation (`None`). Uncapped, every mode gets the root of least total
+/// cost if there are enough roots — for the first point of a sweep, where the
+/// modes start from the bare structure and a heavy fluid may move every root
+/// far from it, yet each structural mode still has exactly one continuation.
+pub fn assign(previous: &[&Candidate], next: &[Candidate], capped: bool) -> Vec<Option<(usize, f64)>> {
     let (n, m) = (previous.len(), next.len());
     if n == 0 || m == 0 {
         return vec![None; n];
     }
+    let cost_of = |a: &Candidate, b: &Candidate| {
+        if capped {
+            pair_cost(a, b)
+        } else {
+            raw_cost(a, b)
+        }
+    };
     let cost: Vec<f64> = previous
         .iter()
-        .flat_map(|a| next.iter().map(move |b| pair_cost(a, b)))
+        .flat_map(|a| next.iter().map(move |b| cost_of(a, b)))
         .collect();
     let assignment = if n <= m {
         hungarian(&cost, n, m)
@@ -129,7 +151,10 @@ fn match_refs(previous: &[&Candidate], next: &[Candidate]) -> Vec<Option<usize>>
     assignment
         .into_iter()
         .enumerate()
-        .map(|(i, j)| j.filter(|&j| cost[i * m + j] < MAX_COST))
+        .map(|(i, j)| {
+            j.map(|j| (j, cost[i * m + j]))
+                .filter(|&(_, c)| !capped || c < MAX_COST)
+        })
         .collect()
 }
 
@@ -221,7 +246,10 @@ pub fn track(steps: &[Vec<Candidate>], initial: usize) -> Vec<Vec<Option<usize>>
     for step in &steps[1..] {
         let live: Vec<usize> = (0..initial).filter(|&i| last[i].is_some()).collect();
         let previous: Vec<&Candidate> = live.iter().filter_map(|&i| last[i]).collect();
-        let matched = match_refs(&previous, step);
+        let matched: Vec<Option<usize>> = assign(&previous, step, true)
+            .into_iter()
+            .map(|m| m.map(|(j, _)| j))
+            .collect();
         let mut next_index = vec![None; initial];
         for (&mode, j) in live.iter().zip(matched) {
             next_index[mode] = j;

@@ -2,7 +2,7 @@
 //! the terminal summary, and the V-g / V-ω and root-locus plots.
 
 use crate::case::{Case, Kind, SweepVariable};
-use crate::flutter::FlutterAnalysis;
+use crate::flutter::{FlutterAnalysis, Verdict};
 use crate::model::rad_s_to_rpm;
 use crate::report::plot;
 use crate::solver::FlutterPoint;
@@ -64,16 +64,27 @@ pub fn analysis_json(case: &Case, a: &FlutterAnalysis) -> Value {
         "flutter": a.flutter.iter().map(|p| point_json(case, a, p)).collect::<Vec<_>>(),
         "divergence": a.divergence.iter().map(|p| point_json(case, a, p)).collect::<Vec<_>>(),
         "modes": a.trace.branches.iter().map(|b| json!({"mode": b.mode, "kind": b.kind.name()})).collect::<Vec<_>>(),
+        "verdict": verdict_json(a),
         "eigen_solves": a.trace.solves,
         "warnings": a.warnings,
     })
 }
 
-/// One line: where the boundary is, or that there is none in the sweep.
+/// One line: where the boundary is, or why there is none in the sweep.
 pub fn summary(a: &FlutterAnalysis) -> String {
     let (_, unit) = variable_label(a.variable);
-    match a.flutter.first() {
-        Some(p) => format!(
+    let (from, to) = (
+        display_speed(a.variable, a.from),
+        display_speed(a.variable, a.to),
+    );
+    match (&a.verdict, a.flutter.first()) {
+        (Verdict::UnstableAtStart { mode, damping }, _) => format!(
+            "Unstable already at {from:.2} {unit} (mode {mode}, g = {damping:.3}): the flutter boundary is below the sweep; lower sweep.from"
+        ),
+        (Verdict::Neutral { damping_scale }, _) => format!(
+            "No flutter between {from:.2} and {to:.2} {unit}: the damping stays within round-off (|g| ≤ {damping_scale:.1e}), the structure is neutral without aerodynamic damping"
+        ),
+        (Verdict::Flutter, Some(p)) => format!(
             "Flutter at {:.2} {unit}, {:.2} rad/s ({:.3} Hz), mode {} ({})",
             display_speed(a.variable, p.speed),
             p.frequency,
@@ -81,11 +92,21 @@ pub fn summary(a: &FlutterAnalysis) -> String {
             p.mode,
             p.kind.name()
         ),
-        None => format!(
-            "No flutter between {:.2} and {:.2} {unit}",
-            display_speed(a.variable, a.from),
-            display_speed(a.variable, a.to)
-        ),
+        _ => format!("No flutter between {from:.2} and {to:.2} {unit}"),
+    }
+}
+
+/// The verdict as JSON: its name and, where a mode is unstable at the start, which.
+fn verdict_json(a: &FlutterAnalysis) -> Value {
+    match &a.verdict {
+        Verdict::Flutter => json!({"kind": "flutter"}),
+        Verdict::Stable => json!({"kind": "stable"}),
+        Verdict::Neutral { damping_scale } => {
+            json!({"kind": "neutral", "damping_scale": damping_scale})
+        }
+        Verdict::UnstableAtStart { mode, damping } => {
+            json!({"kind": "unstable_at_start", "mode": mode, "damping": damping, "at": display_speed(a.variable, a.from)})
+        }
     }
 }
 

@@ -8,6 +8,7 @@
 //! damping by the Illinois (modified regula falsi) method well below the
 //! sweep step.
 
+pub mod iteration;
 pub mod k_method;
 pub mod modified_k;
 pub mod p_method;
@@ -15,7 +16,7 @@ pub mod pk_method;
 
 use crate::error::AnalysisError;
 use crate::modes::ModeKind;
-use crate::tracking::{match_roots, Candidate};
+use crate::tracking::{assign, match_roots, Candidate};
 use faer::c64;
 
 /// One root of the flutter problem.
@@ -80,19 +81,89 @@ pub struct Branch {
     pub mode: usize,
     pub kind: ModeKind,
     /// For each sweep parameter, the mode's root (None where it was lost).
+    /// Shapes are not kept (memory stays O(points × modes)).
     pub roots: Vec<Option<Root>>,
+}
+
+/// Where a tracked mode has no root.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Gap {
+    /// 1-based mode.
+    pub mode: usize,
+    /// Sweep points without a root.
+    pub points: usize,
+    /// The first such sweep parameter.
+    pub first: f64,
+}
+
+/// A flutter point where a mode's damping jumps across zero: the iteration
+/// found two solutions on either side of a parameter closer than the
+/// refinement tolerance (a k-type problem with several fixed points).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Jump {
+    /// 1-based mode.
+    pub mode: usize,
+    pub parameter: f64,
+    /// g just below and just above the point.
+    pub damping: [f64; 2],
 }
 
 /// The result of one flutter analysis.
 #[derive(Clone, Debug)]
 pub struct Trace {
+    /// Every solved sweep parameter, in order: the requested grid and the
+    /// points inserted where the modes moved too far in one step to be followed.
     pub parameters: Vec<f64>,
     pub branches: Vec<Branch>,
+    /// Refined crossings of zero damping that stand above the round-off
+    /// ([`Trace::noise`]), ordered by speed.
     pub flutter: Vec<FlutterPoint>,
     /// Sweep points whose solve failed, with the reason; the sweep went on.
     pub failures: Vec<(f64, String)>,
+    /// Tracked modes with missing roots.
+    pub gaps: Vec<Gap>,
+    /// Sweep intervals where the modes could not be followed because the
+    /// budget of inserted points ran out: the tracking there is uncertain.
+    pub unresolved: Vec<(f64, f64)>,
+    /// Flutter points where the damping jumps across zero instead of crossing it.
+    pub jumps: Vec<Jump>,
+    /// The largest |g| of any tracked root: the scale of the aerodynamic damping.
+    pub damping_scale: f64,
+    /// Damping changes at or below this are round-off, not a crossing.
+    pub noise: f64,
     /// Eigen solves spent (sweep and refinement).
     pub solves: usize,
+}
+
+impl Trace {
+    /// Whether the damping never rises above round-off: a neutral structure
+    /// without aerodynamic damping (e.g. in near vacuum) has no flutter.
+    pub fn is_neutral(&self) -> bool {
+        self.damping_scale <= self.noise
+    }
+
+    /// The modes unstable (g above round-off) at `speed`, with their damping:
+    /// each branch's damping interpolated at the first root at or beyond
+    /// `speed` (the first sweep point of a speed sweep).
+    pub fn unstable_at(&self, speed: f64) -> Vec<(usize, f64)> {
+        let mut out = Vec::new();
+        for b in &self.branches {
+            let roots: Vec<&Root> = b.roots.iter().flatten().collect();
+            let Some(w) = roots.iter().position(|r| r.speed >= speed) else {
+                continue;
+            };
+            let g = if w == 0 || roots[w].speed == speed {
+                roots[w].damping
+            } else {
+                let (a, c) = (roots[w - 1], roots[w]);
+                a.damping + (c.damping - a.damping) * (speed - a.speed) / (c.speed - a.speed)
+            };
+            if g > self.noise {
+                out.push((b.mode, g));
+            }
+        }
+        out
+    }
 }
 
 /// The structural modes to start tracking from: their kind and shape.
@@ -121,11 +192,15 @@ impl StartModes {
     pub fn target(&self, j: usize, hint: Option<&[Option<Root>]>) -> Candidate {
         match hint.and_then(|h| h.get(j).cloned().flatten()) {
             Some(r) => r.candidate(),
-            None => Candidate {
-                frequency: self.frequencies[j],
-                damping: 0.0,
-                shape: self.shapes[j].clone(),
-            },
+            None => self.candidate(j),
+        }
+    }
+
+    fn candidate(&self, j: usize) -> Candidate {
+        Candidate {
+            frequency: self.frequencies[j],
+            damping: 0.0,
+            shape: self.shapes[j].clone(),
         }
     }
 }
@@ -143,77 +218,189 @@ pub fn continuation(target: &Candidate, roots: &[Root]) -> Option<Root> {
 /// Relative tolerance of refined crossings in the sweep parameter.
 pub const REFINE_TOL: f64 = 1e-7;
 
+/// A pairing costing more than this (see [`crate::tracking::pair_cost`]) is a
+/// step too coarse to trust: the interval is halved.
+pub const POOR_MATCH: f64 = 0.3;
+
+/// Halvings allowed per sweep interval where a mode moves too far (a step of
+/// 1/4096 of the original); a discontinuity that remains at that step is the
+/// problem's (e.g. a partner of a pair turning overdamped), not the grid's.
+pub const MAX_HALVINGS: u32 = 12;
+
+/// Halvings allowed where a mode is lost.
+pub const LOST_HALVINGS: u32 = 4;
+
+/// Round-off floor of the damping g: a neutral structure's |g| from the eigen
+/// solvers stays below about 1e-12; sign changes within this are not flutter.
+pub const DAMPING_NOISE: f64 = 1e-9;
+
+/// The same floor relative to the largest |g| of the sweep (the scale of the
+/// aerodynamic damping), for badly scaled problems.
+pub const DAMPING_NOISE_RELATIVE: f64 = 1e-7;
+
+/// A refined bracket whose damping still differs by more than this is a jump.
+const JUMP: f64 = 1e-3;
+
+/// Grid points solved at once in parallel by solvers that need no hint.
+const CHUNK: usize = 256;
+
+/// A zero crossing of one mode's damping between two accepted sweep points,
+/// kept with the shapes and the roots of every mode at its lower end (the
+/// hint of the refinement).
+struct Bracket {
+    mode: usize,
+    a: (f64, Root),
+    b: (f64, Root),
+    hint: Vec<Option<Root>>,
+}
+
 /// Walks the sweep, tracks the modes and refines their flutter crossings.
+///
+/// At every point the modes are assigned jointly to distinct roots (at the
+/// first point without a cost cap, since a heavy fluid may move every root
+/// far from the bare structure's). Where a mode is lost or moves too far
+/// ([`POOR_MATCH`]), the interval is halved, up to [`MAX_HALVINGS`] times.
 pub fn trace(solver: &dyn RootSolver, parameters: &[f64], start: &StartModes) -> Trace {
     use rayon::prelude::*;
     let n = start.shapes.len();
+    let budget = 4 * parameters.len() + 64;
     let mut failures = Vec::new();
     let mut solves = 0;
-    let mut previous: Vec<Candidate> = (0..n)
-        .map(|j| Candidate {
-            frequency: start.frequencies[j],
-            damping: 0.0,
-            shape: start.shapes[j].clone(),
-        })
-        .collect();
-    let mut tracked: Vec<Vec<Option<Root>>> = vec![Vec::with_capacity(parameters.len()); n];
-    // Solvers without a hint solve every point independently (in parallel).
-    let precomputed: Option<Vec<Result<Vec<Root>, AnalysisError>>> = if solver.needs_hint() {
-        None
-    } else {
-        Some(
-            parameters
-                .par_iter()
-                .map(|p| solver.roots(*p, None))
-                .collect(),
-        )
-    };
+    let mut previous: Vec<Candidate> = (0..n).map(|j| start.candidate(j)).collect();
+    let mut present = vec![false; n];
     let mut last: Vec<Option<Root>> = vec![None; n];
-    for (step, p) in parameters.iter().enumerate() {
-        let result = match &precomputed {
-            Some(all) => all[step].clone(),
-            None => solver.roots(*p, Some(&last)),
+    let mut solved: Vec<f64> = Vec::with_capacity(parameters.len());
+    let mut tracked: Vec<Vec<Option<Root>>> = vec![Vec::with_capacity(parameters.len()); n];
+    let mut brackets = Vec::new();
+    let mut unresolved = Vec::new();
+    let mut inserted = 0;
+    let solve = |p: f64, last: &[Option<Root>]| {
+        let hint = solver.needs_hint().then_some(last);
+        solver.roots(p, hint)
+    };
+    for chunk in parameters.chunks(CHUNK) {
+        let mut ready: Vec<Option<Result<Vec<Root>, AnalysisError>>> = if solver.needs_hint() {
+            vec![None; chunk.len()]
+        } else {
+            chunk.par_iter().map(|p| Some(solver.roots(*p, None))).collect()
         };
-        solves += 1;
-        let roots = match result {
-            Ok(r) => r,
-            Err(e) => {
-                failures.push((*p, e.0));
-                for t in tracked.iter_mut() {
-                    t.push(None);
+        for (i, &p) in chunk.iter().enumerate() {
+            // Points still to solve before `p`, nearest last; each has a depth.
+            let mut pending = vec![(p, 0u32)];
+            while let Some(&(q, depth)) = pending.last() {
+                let result = match (q == p, ready[i].take()) {
+                    (true, Some(r)) => r,
+                    _ => solve(q, &last),
+                };
+                solves += 1;
+                let roots = match result {
+                    Ok(r) => r,
+                    Err(e) => {
+                        failures.push((q, e.0));
+                        pending.pop();
+                        solved.push(q);
+                        tracked.iter_mut().for_each(|t| t.push(None));
+                        continue;
+                    }
+                };
+                let candidates: Vec<Candidate> = roots.iter().map(Root::candidate).collect();
+                let refs: Vec<&Candidate> = previous.iter().collect();
+                let first = !present.iter().any(|&p| p);
+                let assignment = assign(&refs, &candidates, !first);
+                // Modes that had a root at the previous point and are lost
+                // now, or continued only by a poor match.
+                let lost = assignment.iter().zip(&last).any(|(a, l)| l.is_some() && a.is_none());
+                let strained = assignment
+                    .iter()
+                    .any(|a| a.is_some_and(|(_, cost)| cost > POOR_MATCH));
+                let left = solved.last().copied();
+                // A lost mode may have turned overdamped (a real pair): few
+                // halvings tell a coarse step from that.
+                let limit = if strained { MAX_HALVINGS } else { LOST_HALVINGS };
+                if let (false, true, Some(l)) = (first, lost || strained, left) {
+                    if depth < limit && inserted < budget {
+                        inserted += 1;
+                        if q == p {
+                            ready[i] = Some(Ok(roots));
+                        }
+                        pending.push((0.5 * (l + q), depth + 1));
+                        continue;
+                    }
+                    if strained && inserted >= budget {
+                        unresolved.push((l, q));
+                    }
                 }
-                continue;
+                pending.pop();
+                let hint_before = last.clone();
+                for (j, a) in assignment.iter().enumerate() {
+                    let root = a.map(|(k, _)| roots[k].clone());
+                    if let (Some(r), Some(l), Some(Some(before))) = (&root, left, last.get(j)) {
+                        if before.damping < 0.0 && r.damping >= 0.0 {
+                            brackets.push(Bracket {
+                                mode: j,
+                                a: (l, before.clone()),
+                                b: (q, r.clone()),
+                                hint: hint_before.clone(),
+                            });
+                        }
+                    }
+                    if let Some(r) = &root {
+                        previous[j] = r.candidate();
+                        present[j] = true;
+                    }
+                    last[j] = root.clone();
+                    tracked[j].push(root.map(|r| Root {
+                        shape: Vec::new(),
+                        ..r
+                    }));
+                }
+                solved.push(q);
             }
-        };
-        let candidates: Vec<Candidate> = roots.iter().map(Root::candidate).collect();
-        let assignment = match_roots(&previous, &candidates);
-        for (j, a) in assignment.iter().enumerate() {
-            let root = a.map(|i| roots[i].clone());
-            if let Some(r) = &root {
-                previous[j] = r.candidate();
-                last[j] = Some(r.clone());
-            }
-            tracked[j].push(root);
         }
     }
+    let damping_scale = tracked
+        .iter()
+        .flatten()
+        .flatten()
+        .map(|r| r.damping.abs())
+        .filter(|g| g.is_finite())
+        .fold(0.0, f64::max);
+    let noise = DAMPING_NOISE.max(DAMPING_NOISE_RELATIVE * damping_scale);
     let mut flutter = Vec::new();
+    let mut jumps = Vec::new();
+    for b in brackets {
+        if b.b.1.damping - b.a.1.damping <= noise {
+            continue;
+        }
+        let (root, ends, used) =
+            refine(solver, b.mode, (b.a.0, &b.a.1), (b.b.0, &b.b.1), &b.hint);
+        solves += used;
+        if ends[1] - ends[0] > JUMP {
+            jumps.push(Jump {
+                mode: b.mode + 1,
+                parameter: root.speed,
+                damping: ends,
+            });
+        }
+        flutter.push(FlutterPoint {
+            speed: root.speed,
+            frequency: root.frequency,
+            mode: b.mode + 1,
+            kind: start.kinds[b.mode],
+            reduced_frequency: root.reduced_frequency,
+        });
+    }
+    flutter.sort_by(|a, b| a.speed.total_cmp(&b.speed));
+    let mut gaps = Vec::new();
     let mut branches = Vec::with_capacity(n);
     for (j, roots) in tracked.into_iter().enumerate() {
-        for w in 1..roots.len() {
-            if let (Some(a), Some(b)) = (&roots[w - 1], &roots[w]) {
-                if a.damping < 0.0 && b.damping >= 0.0 {
-                    let (pa, pb) = (parameters[w - 1], parameters[w]);
-                    let (root, used) = refine(solver, j, (pa, a), (pb, b), &last);
-                    solves += used;
-                    flutter.push(FlutterPoint {
-                        speed: root.speed,
-                        frequency: root.frequency,
-                        mode: j + 1,
-                        kind: start.kinds[j],
-                        reduced_frequency: root.reduced_frequency,
-                    });
-                }
-            }
+        let missing: Vec<usize> = (0..roots.len()).filter(|&k| roots[k].is_none()).collect();
+        if let Some(&k) = missing.first() {
+            gaps.push(Gap {
+                mode: j + 1,
+                points: missing.len(),
+                first: solved[k],
+            });
         }
         branches.push(Branch {
             mode: j + 1,
@@ -221,27 +408,33 @@ pub fn trace(solver: &dyn RootSolver, parameters: &[f64], start: &StartModes) ->
             roots,
         });
     }
-    flutter.sort_by(|a, b| a.speed.total_cmp(&b.speed));
     Trace {
-        parameters: parameters.to_vec(),
+        parameters: solved,
         branches,
         flutter,
         failures,
+        gaps,
+        unresolved,
+        jumps,
+        damping_scale,
+        noise,
         solves,
     }
 }
 
 /// Illinois iteration on the damping of one tracked mode between a bracket
 /// (g(a) < 0 ≤ g(b)); each trial root is the continuation of the nearer end.
-/// Returns the refined root and the number of solves spent. If a trial solve
-/// fails, the better end of the bracket is returned.
+/// Returns the refined root, the damping at the ends of the final bracket
+/// (far apart where g jumps rather than crosses zero) and the number of
+/// solves spent. If a trial solve fails, the better end of the bracket is
+/// returned.
 fn refine(
     solver: &dyn RootSolver,
     mode: usize,
     a: (f64, &Root),
     b: (f64, &Root),
     hint: &[Option<Root>],
-) -> (Root, usize) {
+) -> (Root, [f64; 2], usize) {
     let (mut pa, mut ra) = (a.0, a.1.clone());
     let (mut pb, mut rb) = (b.0, b.1.clone());
     let (mut ga, mut gb) = (ra.damping, rb.damping);
@@ -312,7 +505,7 @@ fn refine(
             .map(|(x, y)| lerp(x, y)),
         shape: rb.shape.clone(),
     };
-    (root, used)
+    (root, [ra.damping, rb.damping], used)
 }
 
 #[cfg(test)]

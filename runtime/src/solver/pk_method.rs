@@ -6,7 +6,7 @@
 //! aerodynamic damping below the flutter speed:
 //!   M q̈ − (F_I/ω) q̇ + (K − F_R) q = 0.
 
-use super::continuation;
+use super::iteration::{iterate, FrequencyDependent, Iteration};
 use super::k_method::HarmonicAero;
 use super::{Root, RootSolver};
 use crate::error::AnalysisError;
@@ -21,9 +21,11 @@ pub struct PkMethod<'a> {
     pub start: &'a super::StartModes,
 }
 
-/// Relative change of ω at which a mode's iteration has converged.
-const TOL: f64 = 1e-9;
-const MAX_ITERATIONS: usize = 60;
+/// Convergence of each mode's frequency: relative change 1e-9, 60 solves.
+const SETTINGS: Iteration = Iteration {
+    tolerance: 1e-9,
+    max_iterations: 60,
+};
 
 impl PkMethod<'_> {
     /// All roots of the state matrix with the aerodynamics frozen at ω.
@@ -42,40 +44,23 @@ impl PkMethod<'_> {
     }
 }
 
+impl FrequencyDependent for PkMethod<'_> {
+    fn roots_at(&self, speed: f64, omega: f64) -> Result<Vec<Root>, AnalysisError> {
+        PkMethod::roots_at(self, speed, omega)
+    }
+}
+
 impl RootSolver for PkMethod<'_> {
     fn needs_hint(&self) -> bool {
         true
     }
 
+    /// Each mode's root with the aerodynamics at its own frequency
+    /// ([`super::iteration`]); a mode whose root is lost (an overdamped pair
+    /// has no frequency to iterate on) or does not settle is left out, and
+    /// tracking reports the gap.
     fn roots(&self, speed: f64, hint: Option<&[Option<Root>]>) -> Result<Vec<Root>, AnalysisError> {
-        let modes = self.start.shapes.len();
-        let mut out = Vec::with_capacity(modes);
-        for j in 0..modes {
-            let mut target = self.start.target(j, hint);
-            let mut converged = None;
-            let mut latest = None;
-            for _ in 0..MAX_ITERATIONS {
-                let omega = target.frequency.max(1e-6);
-                let roots = self.roots_at(speed, omega)?;
-                let Some(r) = continuation(&target, &roots) else {
-                    break;
-                };
-                let done = (r.frequency - omega).abs() <= TOL * omega.max(1.0);
-                target = r.candidate();
-                if done {
-                    converged = Some(r);
-                    break;
-                }
-                latest = Some(r);
-            }
-            // A mode that does not settle keeps its latest iterate; one whose
-            // root is lost (an overdamped pair has no frequency to iterate on)
-            // is left out, and tracking reports it as lost from here on.
-            if let Some(r) = converged.or(latest) {
-                out.push(r);
-            }
-        }
-        Ok(out)
+        iterate(self, speed, self.start, hint, SETTINGS)
     }
 }
 

@@ -1,0 +1,314 @@
+//! The frequency iteration shared by the p-k and modified k methods: at one
+//! sweep point each tracked mode's root must be a root of the eigenproblem
+//! whose aerodynamics are evaluated at that root's own frequency,
+//! ω_root(ω) = ω.
+//!
+//! Each mode is first iterated from its root at the previous point
+//! (continuation; secant steps on ω_root(ω) − ω). Iterated one at a time, two
+//! modes can settle on the same root (and a third mode be lost) where roots
+//! come close; that is detected, and the point is then solved again root by
+//! root in frequency rank: the r-th oscillatory root's frequency ω_r(ω) is a
+//! continuous function of ω (an order statistic of continuous functions), so
+//! f(ω) = ω_r(ω) − ω can be bracketed and solved safely, and distinct ranks
+//! give distinct roots. The tracker then assigns the roots to the modes
+//! jointly.
+
+use super::{Root, StartModes};
+use crate::error::AnalysisError;
+use crate::tracking::Candidate;
+
+/// An eigenproblem whose aerodynamics depend on the frequency ω at which
+/// they are evaluated.
+pub trait FrequencyDependent {
+    /// All roots at `parameter` with the aerodynamics evaluated at ω.
+    fn roots_at(&self, parameter: f64, omega: f64) -> Result<Vec<Root>, AnalysisError>;
+}
+
+/// Convergence settings of the iteration.
+#[derive(Clone, Copy, Debug)]
+pub struct Iteration {
+    /// Relative change of ω at which a root has converged.
+    pub tolerance: f64,
+    /// Eigen solves allowed per mode (or rank) and point.
+    pub max_iterations: usize,
+}
+
+/// Extra ranks solved beyond the tracked modes' count when the point is solved
+/// by rank: aerodynamics can move a mode above the first tracked ranks.
+const EXTRA_RANKS: usize = 2;
+
+/// The roots at `parameter` that satisfy ω_root(ω) = ω, one per tracked mode
+/// where one converges, all distinct.
+pub fn iterate(
+    problem: &dyn FrequencyDependent,
+    parameter: f64,
+    start: &StartModes,
+    hint: Option<&[Option<Root>]>,
+    settings: Iteration,
+) -> Result<Vec<Root>, AnalysisError> {
+    let modes = start.shapes.len();
+    let mut roots = Vec::with_capacity(modes);
+    for j in 0..modes {
+        match continue_mode(problem, parameter, start.target(j, hint), settings)? {
+            Some(r) => roots.push(r),
+            None => return by_rank(problem, parameter, start, hint, settings),
+        }
+    }
+    if distinct(&roots, settings.tolerance) {
+        Ok(roots)
+    } else {
+        by_rank(problem, parameter, start, hint, settings)
+    }
+}
+
+/// Whether no two roots are the same root.
+fn distinct(roots: &[Root], tolerance: f64) -> bool {
+    roots
+        .iter()
+        .enumerate()
+        .all(|(i, a)| roots[..i].iter().all(|b| !same_root(a, b, tolerance)))
+}
+
+/// Whether two converged roots are one root: equal to well within what the
+/// iteration's tolerance leaves undecided.
+fn same_root(a: &Root, b: &Root, tolerance: f64) -> bool {
+    let close = 1e3 * tolerance;
+    let scale = a.frequency.abs().max(b.frequency.abs()).max(1e-12);
+    (a.frequency - b.frequency).abs() <= close * scale
+        && (a.damping - b.damping).abs() <= close * a.damping.abs().max(1.0)
+}
+
+/// One mode iterated from `target`: each iterate is the root that continues
+/// the previous one; secant steps on ω_root(ω) − ω = 0, falling back to the
+/// plain update ω ← ω_root(ω) where the secant leaves the neighbourhood of
+/// the iterates. `None` if the root is lost or does not settle.
+fn continue_mode(
+    problem: &dyn FrequencyDependent,
+    parameter: f64,
+    mut target: Candidate,
+    settings: Iteration,
+) -> Result<Option<Root>, AnalysisError> {
+    let mut omega = target.frequency.max(1e-6);
+    let mut previous: Option<(f64, f64)> = None;
+    for _ in 0..settings.max_iterations {
+        let roots = problem.roots_at(parameter, omega)?;
+        let Some(r) = super::continuation(&target, &roots) else {
+            return Ok(None);
+        };
+        let residual = r.frequency - omega;
+        if residual.abs() <= settings.tolerance * omega.max(1.0) {
+            return Ok(Some(r));
+        }
+        let plain = r.frequency;
+        let next = match previous {
+            Some((w0, f0)) if residual != f0 => omega - residual * (omega - w0) / (residual - f0),
+            _ => plain,
+        };
+        previous = Some((omega, residual));
+        omega = if next.is_finite() && next > 0.0 && (next - plain).abs() <= 0.5 * plain {
+            next
+        } else {
+            plain
+        };
+        target = r.candidate();
+    }
+    Ok(None)
+}
+
+/// The point solved root by root in frequency rank (ranks 0 .. modes + 2).
+fn by_rank(
+    problem: &dyn FrequencyDependent,
+    parameter: f64,
+    start: &StartModes,
+    hint: Option<&[Option<Root>]>,
+    settings: Iteration,
+) -> Result<Vec<Root>, AnalysisError> {
+    let modes = start.shapes.len();
+    let mut guesses: Vec<f64> = (0..modes)
+        .map(|j| start.target(j, hint).frequency)
+        .filter(|w| w.is_finite() && *w > 0.0)
+        .collect();
+    guesses.sort_by(f64::total_cmp);
+    let mut out: Vec<Root> = Vec::with_capacity(modes + EXTRA_RANKS);
+    for rank in 0..modes + EXTRA_RANKS {
+        let guess = match guesses.get(rank) {
+            Some(&w) => w,
+            None => out
+                .last()
+                .map(|r| r.frequency)
+                .or(guesses.last().copied())
+                .unwrap_or(1.0)
+                * 1.2,
+        };
+        let dbg = solve_rank(problem, parameter, rank, guess, settings)?;
+        if std::env::var("AFDBG").is_ok() { eprintln!("p={parameter} rank={rank} guess={guess} -> {}", match &dbg { Rank::Root(r) => format!("{} {}", r.frequency, r.damping), Rank::Missing => "missing".into(), Rank::Unconverged => "unconv".into() }); }
+        match dbg {
+            Rank::Root(r) => {
+                if out.iter().all(|o| !same_root(o, &r, settings.tolerance)) {
+                    out.push(r);
+                }
+            }
+            Rank::Missing => break,
+            Rank::Unconverged => {}
+        }
+    }
+    Ok(out)
+}
+
+enum Rank {
+    Root(Root),
+    /// The problem has no root of this rank.
+    Missing,
+    /// No oscillatory root of this rank satisfies ω_r(ω) = ω (it is
+    /// overdamped, or the iteration did not settle).
+    Unconverged,
+}
+
+/// The root of rank r at ω: `None` if there are fewer roots; `Some(None)` for
+/// an overdamped entry (ω_r = 0).
+type Ranked = Option<Option<Root>>;
+
+/// The r-th root in ascending frequency at ω, where real roots count in
+/// pairs as one zero-frequency entry: a mode that turns overdamped (its
+/// complex pair meeting on the real axis and splitting into two real roots)
+/// keeps its rank, so ω_r(ω) stays continuous.
+fn ranked(
+    problem: &dyn FrequencyDependent,
+    parameter: f64,
+    rank: usize,
+    omega: f64,
+) -> Result<Ranked, AnalysisError> {
+    let all = problem.roots_at(parameter, omega)?;
+    let overdamped = all.iter().filter(|r| r.frequency == 0.0).count().div_ceil(2);
+    if rank < overdamped {
+        return Ok(Some(None));
+    }
+    let mut roots: Vec<Root> = all
+        .into_iter()
+        .filter(|r| r.frequency > 0.0 && r.frequency.is_finite() && r.damping.is_finite())
+        .collect();
+    let rank = rank - overdamped;
+    if rank >= roots.len() {
+        return Ok(None);
+    }
+    roots.select_nth_unstable_by(rank, |a, b| a.frequency.total_cmp(&b.frequency));
+    Ok(Some(Some(roots.swap_remove(rank))))
+}
+
+/// A sample of f(ω) = ω_r(ω) − ω with its root (None where overdamped).
+type Sample = (f64, f64, Option<Root>);
+
+/// Solves f(ω) = ω_r(ω) − ω = 0 for one rank: secant steps from `guess`,
+/// then, if they do not settle, a bracket (f > 0 as ω → 0, f < 0 for large
+/// ω) searched outward from the guess and closed by the Illinois method.
+fn solve_rank(
+    problem: &dyn FrequencyDependent,
+    parameter: f64,
+    rank: usize,
+    guess: f64,
+    settings: Iteration,
+) -> Result<Rank, AnalysisError> {
+    let tol = settings.tolerance;
+    let budget = settings.max_iterations;
+    let used = std::cell::Cell::new(0);
+    let eval = |w: f64| -> Result<Option<Sample>, AnalysisError> {
+        used.set(used.get() + 1);
+        Ok(ranked(problem, parameter, rank, w)?.map(|r| {
+            let frequency = r.as_ref().map_or(0.0, |r| r.frequency);
+            (w, frequency - w, r)
+        }))
+    };
+    let done = |s: &Sample| s.1.abs() <= tol * s.0.max(1.0) && s.2.is_some();
+    let Some(mut now) = eval(guess.max(1e-6))? else {
+        return Ok(Rank::Missing);
+    };
+    if now.2.is_none() {
+        return Ok(Rank::Unconverged);
+    }
+    let mut below: Option<Sample> = None;
+    let mut above: Option<Sample> = None;
+    let mut previous: Option<(f64, f64)> = None;
+    for _ in 0..budget / 2 {
+        if done(&now) {
+            return Ok(Rank::Root(now.2.take().expect("checked by done")));
+        }
+        let (w, f) = (now.0, now.1);
+        let plain = w + f;
+        if f > 0.0 {
+            below = Some(now.clone());
+        } else {
+            above = Some(now.clone());
+        }
+        if below.is_some() && above.is_some() || plain <= 0.0 {
+            break;
+        }
+        let next = match previous {
+            Some((w0, f0)) if f != f0 => w - f * (w - w0) / (f - f0),
+            _ => plain,
+        };
+        previous = Some((w, f));
+        let w = if next.is_finite() && next > 0.0 && (next - plain).abs() <= 0.5 * plain {
+            next
+        } else {
+            plain
+        };
+        match eval(w)? {
+            Some(s) => now = s,
+            None => return Ok(Rank::Unconverged),
+        }
+    }
+    // Search outward for the missing side of the bracket.
+    let mut step = 1.25;
+    while below.is_none() || above.is_none() {
+        let w = match (&below, &above) {
+            (None, Some(a)) => a.0 / step,
+            (Some(b), None) => b.0 * step,
+            _ => return Ok(Rank::Unconverged),
+        };
+        step *= 1.25;
+        let Some(s) = eval(w)? else {
+            return Ok(Rank::Unconverged);
+        };
+        if done(&s) {
+            return Ok(Rank::Root(s.2.expect("checked by done")));
+        }
+        if s.1 > 0.0 {
+            below = Some(s);
+        } else {
+            above = Some(s);
+        }
+        if used.get() >= budget {
+            return Ok(Rank::Unconverged);
+        }
+    }
+    let (Some(mut a), Some(mut b)) = (below, above) else {
+        return Ok(Rank::Unconverged);
+    };
+    let mut side = 0i8;
+    while used.get() < 2 * budget {
+        let mut w = b.0 - b.1 * (b.0 - a.0) / (b.1 - a.1);
+        if !(w > a.0.min(b.0) && w < a.0.max(b.0)) {
+            w = 0.5 * (a.0 + b.0);
+        }
+        let Some(s) = eval(w)? else {
+            return Ok(Rank::Unconverged);
+        };
+        if done(&s) || ((b.0 - a.0).abs() <= tol * w && s.2.is_some()) {
+            return Ok(Rank::Root(s.2.expect("checked above")));
+        }
+        if s.1 > 0.0 {
+            a = s;
+            if side == 1 {
+                b.1 *= 0.5;
+            }
+            side = 1;
+        } else {
+            b = s;
+            if side == -1 {
+                a.1 *= 0.5;
+            }
+            side = -1;
+        }
+    }
+    Ok(Rank::Unconverged)
+}
