@@ -137,7 +137,7 @@ pub(crate) fn conclude(
     for g in &trace.gaps {
         let kind = trace.branches[g.mode - 1].kind.name();
         warnings.push(format!(
-            "mode {} ({kind}) has no converged root at {} of {} sweep points (first at {}); it is shown as a gap there",
+            "mode {} ({kind}) has no oscillatory root at {} of {} sweep points (from {}: overdamped, or its iteration did not converge); it is shown as a gap there",
             g.mode,
             g.points,
             trace.parameters.len(),

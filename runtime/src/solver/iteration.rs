@@ -48,16 +48,20 @@ pub fn iterate(
 ) -> Result<Vec<Root>, AnalysisError> {
     let modes = start.shapes.len();
     let mut roots = Vec::with_capacity(modes);
+    let mut newly_lost = false;
     for j in 0..modes {
         match continue_mode(problem, parameter, start.target(j, hint), settings)? {
             Some(r) => roots.push(r),
-            None => return by_rank(problem, parameter, start, hint, settings),
+            // A mode already lost at the previous point (overdamped, say) is
+            // only retried from its natural mode; one lost here may have been
+            // taken by a neighbour, which the ranks sort out.
+            None => newly_lost |= hint.is_none_or(|h| h.get(j).is_some_and(Option::is_some)),
         }
     }
-    if distinct(&roots, settings.tolerance) {
-        Ok(roots)
-    } else {
+    if newly_lost || !distinct(&roots, settings.tolerance) {
         by_rank(problem, parameter, start, hint, settings)
+    } else {
+        Ok(roots)
     }
 }
 
@@ -140,9 +144,7 @@ fn by_rank(
                 .unwrap_or(1.0)
                 * 1.2,
         };
-        let dbg = solve_rank(problem, parameter, rank, guess, settings)?;
-        if std::env::var("AFDBG").is_ok() { eprintln!("p={parameter} rank={rank} guess={guess} -> {}", match &dbg { Rank::Root(r) => format!("{} {}", r.frequency, r.damping), Rank::Missing => "missing".into(), Rank::Unconverged => "unconv".into() }); }
-        match dbg {
+        match solve_rank(problem, parameter, rank, guess, settings)? {
             Rank::Root(r) => {
                 if out.iter().all(|o| !same_root(o, &r, settings.tolerance)) {
                     out.push(r);
@@ -228,7 +230,7 @@ fn solve_rank(
     let mut below: Option<Sample> = None;
     let mut above: Option<Sample> = None;
     let mut previous: Option<(f64, f64)> = None;
-    for _ in 0..budget / 2 {
+    for _ in 0..budget / 3 {
         if done(&now) {
             return Ok(Rank::Root(now.2.take().expect("checked by done")));
         }
@@ -285,7 +287,7 @@ fn solve_rank(
         return Ok(Rank::Unconverged);
     };
     let mut side = 0i8;
-    while used.get() < 2 * budget {
+    while used.get() < budget {
         let mut w = b.0 - b.1 * (b.0 - a.0) / (b.1 - a.1);
         if !(w > a.0.min(b.0) && w < a.0.max(b.0)) {
             w = 0.5 * (a.0 + b.0);

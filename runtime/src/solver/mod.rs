@@ -323,6 +323,10 @@ pub fn trace(solver: &dyn RootSolver, parameters: &[f64], start: &StartModes) ->
                         if q == p {
                             ready[i] = Some(Ok(roots));
                         }
+                        // `q` is tried again once the midpoint is in, one level deeper.
+                        if let Some(top) = pending.last_mut() {
+                            top.1 = depth + 1;
+                        }
                         pending.push((0.5 * (l + q), depth + 1));
                         continue;
                     }
