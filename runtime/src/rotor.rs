@@ -25,8 +25,7 @@ use crate::case::{Case, Kind, Sweep, SweepVariable};
 use crate::error::{AnalysisError, Error, InputError};
 use crate::flutter::{
     conclude, divergence, linspace, reference_half_chord, FlutterAnalysis, Method,
-    PETERS_2D_DEFAULT_STATES,
-    TRACKED_MODES,
+    PETERS_2D_DEFAULT_STATES, TRACKED_MODES,
 };
 use crate::model::{rad_s_to_rpm, rpm_to_rad_s, Model};
 use crate::quadrature::{SpanQuadrature, DEFAULT_NODES};

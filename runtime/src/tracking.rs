@@ -117,7 +117,11 @@ pub fn match_roots(previous: &[Candidate], next: &[Candidate]) -> Vec<Option<usi
 /// cost if there are enough roots — for the first point of a sweep, where the
 /// modes start from the bare structure and a heavy fluid may move every root
 /// far from it, yet each structural mode still has exactly one continuation.
-pub fn assign(previous: &[&Candidate], next: &[Candidate], capped: bool) -> Vec<Option<(usize, f64)>> {
+pub fn assign(
+    previous: &[&Candidate],
+    next: &[Candidate],
+    capped: bool,
+) -> Vec<Option<(usize, f64)>> {
     let (n, m) = (previous.len(), next.len());
     if n == 0 || m == 0 {
         return vec![None; n];

@@ -244,9 +244,10 @@ fn flutter_json_csv_and_plot() {
         "airspeed_m_s,mode,kind,frequency_rad_s,frequency_hz,damping_g,sigma_1_s,reduced_frequency"
     );
     let rows: Vec<&str> = lines.collect();
-    // 41 sweep points × 6 tracked modes, less the roots the tracker lost.
+    // A row per sweep point and tracked mode (empty values where the mode
+    // has no root): 41 points and those inserted where the modes moved fast.
     assert!(
-        rows.len() > 200 && rows.len() <= 41 * 6,
+        rows.len() >= 41 * 6 && rows.len() % 6 == 0,
         "{} rows",
         rows.len()
     );

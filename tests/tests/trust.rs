@@ -108,12 +108,19 @@ fn couch_clamped_at_axis_keeps_its_torsion_mode() {
 #[test]
 fn nrel_loewy_with_inflow_flutters_inside_the_range() {
     let mut found = Vec::new();
-    for terms in [&[][..], &["expansion.bending_terms=12", "expansion.torsion_terms=12"]] {
+    for terms in [
+        &[][..],
+        &["expansion.bending_terms=12", "expansion.torsion_terms=12"],
+    ] {
         let mut sets = vec!["analysis.inflow_ratio=0.05"];
         sets.extend_from_slice(terms);
         let a = run(&load("nrel-5mw.toml", &sets), Method::LoewyK);
         assert_trustworthy(&a, "nrel loewy-k λ = 0.05");
-        let f = a.flutter.first().expect("flutter inside 10..40 rpm").clone();
+        let f = a
+            .flutter
+            .first()
+            .expect("flutter inside 10..40 rpm")
+            .clone();
         found.push(f.speed);
     }
     assert!(rel(found[0], found[1]).abs() < 5e-3, "{found:?}");
@@ -136,7 +143,12 @@ fn modified_k_and_pk_agree_on_a_blade_clamped_at_the_axis() {
     assert_trustworthy(&k, "couch at axis, modified k");
     assert_trustworthy(&pk, "couch at axis, p-k");
     let (a, b) = (&k.flutter[0], &pk.flutter[0]);
-    assert!(rel(a.speed, b.speed).abs() < 5e-3, "{} vs {}", a.speed, b.speed);
+    assert!(
+        rel(a.speed, b.speed).abs() < 5e-3,
+        "{} vs {}",
+        a.speed,
+        b.speed
+    );
     assert!(rel(a.frequency, b.frequency).abs() < 5e-3);
 }
 
@@ -169,7 +181,10 @@ fn a_wide_sweep_analyses_the_whole_range() {
     for to in ["1e7", "2e6"] {
         let set = format!("sweep.to={to}");
         let a = run(&load("goland.toml", &[&set]), Method::TheodorsenK);
-        assert!(rel(a.flutter[0].speed, shipped.flutter[0].speed).abs() < 1e-4, "{to}");
+        assert!(
+            rel(a.flutter[0].speed, shipped.flutter[0].speed).abs() < 1e-4,
+            "{to}"
+        );
         assert!(
             rel(a.divergence[0].speed, shipped.divergence[0].speed).abs() < 1e-4,
             "{to}: {}",

@@ -65,6 +65,7 @@ pub fn analysis_json(case: &Case, a: &FlutterAnalysis) -> Value {
         "divergence": a.divergence.iter().map(|p| point_json(case, a, p)).collect::<Vec<_>>(),
         "modes": a.trace.branches.iter().map(|b| json!({"mode": b.mode, "kind": b.kind.name()})).collect::<Vec<_>>(),
         "verdict": verdict_json(a),
+        "gaps": a.trace.gaps.iter().map(|g| json!({"mode": g.mode, "points": g.points, "first": display_speed(a.variable, g.first)})).collect::<Vec<_>>(),
         "eigen_solves": a.trace.solves,
         "warnings": a.warnings,
     })
@@ -151,7 +152,9 @@ pub fn table(case: &Case, a: &FlutterAnalysis) -> String {
     out
 }
 
-/// Every tracked root inside the sweep range, one row per sweep point and mode.
+/// Every tracked root inside the sweep range, one row per sweep point and
+/// mode; a mode without a root at a point of a p-type sweep has a row with
+/// empty values (a gap).
 pub fn csv(a: &FlutterAnalysis) -> String {
     let (name, unit) = variable_label(a.variable);
     let col = format!(
@@ -166,24 +169,35 @@ pub fn csv(a: &FlutterAnalysis) -> String {
         "{col},mode,kind,frequency_rad_s,frequency_hz,damping_g,sigma_1_s,reduced_frequency\n"
     );
     let opt = |x: Option<f64>| x.map_or(String::new(), |v| format!("{v}"));
-    for step in 0..a.trace.parameters.len() {
+    for (step, &parameter) in a.trace.parameters.iter().enumerate() {
         for b in &a.trace.branches {
-            if let Some(r) = &b.roots[step] {
-                if r.speed < a.from || r.speed > a.to || !r.damping.is_finite() {
-                    continue;
+            let Some(r) = &b.roots[step] else {
+                // A gap: the mode has no root here. A k-method point has no
+                // speed of its own without a root, so only p-type sweeps show it.
+                if !a.method.is_k_type() {
+                    out.push_str(&format!(
+                        "{},{},{},,,,,\n",
+                        display_speed(a.variable, parameter),
+                        b.mode,
+                        b.kind.name()
+                    ));
                 }
-                out.push_str(&format!(
-                    "{},{},{},{},{},{},{},{}\n",
-                    display_speed(a.variable, r.speed),
-                    b.mode,
-                    b.kind.name(),
-                    r.frequency,
-                    r.frequency / (2.0 * PI),
-                    r.damping,
-                    opt(r.sigma),
-                    opt(r.reduced_frequency)
-                ));
+                continue;
+            };
+            if r.speed < a.from || r.speed > a.to || !r.damping.is_finite() {
+                continue;
             }
+            out.push_str(&format!(
+                "{},{},{},{},{},{},{},{}\n",
+                display_speed(a.variable, r.speed),
+                b.mode,
+                b.kind.name(),
+                r.frequency,
+                r.frequency / (2.0 * PI),
+                r.damping,
+                opt(r.sigma),
+                opt(r.reduced_frequency)
+            ));
         }
     }
     out

@@ -137,12 +137,13 @@ fn by_rank(
     for rank in 0..modes + EXTRA_RANKS {
         let guess = match guesses.get(rank) {
             Some(&w) => w,
-            None => out
-                .last()
-                .map(|r| r.frequency)
-                .or(guesses.last().copied())
-                .unwrap_or(1.0)
-                * 1.2,
+            None => {
+                out.last()
+                    .map(|r| r.frequency)
+                    .or(guesses.last().copied())
+                    .unwrap_or(1.0)
+                    * 1.2
+            }
         };
         match solve_rank(problem, parameter, rank, guess, settings)? {
             Rank::Root(r) => {
@@ -181,7 +182,11 @@ fn ranked(
     omega: f64,
 ) -> Result<Ranked, AnalysisError> {
     let all = problem.roots_at(parameter, omega)?;
-    let overdamped = all.iter().filter(|r| r.frequency == 0.0).count().div_ceil(2);
+    let overdamped = all
+        .iter()
+        .filter(|r| r.frequency == 0.0)
+        .count()
+        .div_ceil(2);
     if rank < overdamped {
         return Ok(Some(None));
     }

@@ -282,7 +282,10 @@ pub fn trace(solver: &dyn RootSolver, parameters: &[f64], start: &StartModes) ->
         let mut ready: Vec<Option<Result<Vec<Root>, AnalysisError>>> = if solver.needs_hint() {
             vec![None; chunk.len()]
         } else {
-            chunk.par_iter().map(|p| Some(solver.roots(*p, None))).collect()
+            chunk
+                .par_iter()
+                .map(|p| Some(solver.roots(*p, None)))
+                .collect()
         };
         for (i, &p) in chunk.iter().enumerate() {
             // Points still to solve before `p`, nearest last; each has a depth.
@@ -309,14 +312,21 @@ pub fn trace(solver: &dyn RootSolver, parameters: &[f64], start: &StartModes) ->
                 let assignment = assign(&refs, &candidates, !first);
                 // Modes that had a root at the previous point and are lost
                 // now, or continued only by a poor match.
-                let lost = assignment.iter().zip(&last).any(|(a, l)| l.is_some() && a.is_none());
+                let lost = assignment
+                    .iter()
+                    .zip(&last)
+                    .any(|(a, l)| l.is_some() && a.is_none());
                 let strained = assignment
                     .iter()
                     .any(|a| a.is_some_and(|(_, cost)| cost > POOR_MATCH));
                 let left = solved.last().copied();
                 // A lost mode may have turned overdamped (a real pair): few
                 // halvings tell a coarse step from that.
-                let limit = if strained { MAX_HALVINGS } else { LOST_HALVINGS };
+                let limit = if strained {
+                    MAX_HALVINGS
+                } else {
+                    LOST_HALVINGS
+                };
                 if let (false, true, Some(l)) = (first, lost || strained, left) {
                     if depth < limit && inserted < budget {
                         inserted += 1;
@@ -376,8 +386,7 @@ pub fn trace(solver: &dyn RootSolver, parameters: &[f64], start: &StartModes) ->
         if b.b.1.damping - b.a.1.damping <= noise {
             continue;
         }
-        let (root, ends, used) =
-            refine(solver, b.mode, (b.a.0, &b.a.1), (b.b.0, &b.b.1), &b.hint);
+        let (root, ends, used) = refine(solver, b.mode, (b.a.0, &b.a.1), (b.b.0, &b.b.1), &b.hint);
         solves += used;
         if ends[1] - ends[0] > JUMP {
             jumps.push(Jump {
