@@ -1,4 +1,5 @@
 //! Reports: plots, tables and machine-readable output.
 
 pub mod flutter;
+pub mod output;
 pub mod plot;

@@ -20,7 +20,6 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use plotters::style::{FontDesc, FontFamily, FontStyle, FontTransform};
 use std::fmt;
-use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
 /// Smallest accepted canvas side, in px.
@@ -199,33 +198,12 @@ impl std::error::Error for PlotError {
     }
 }
 
-/// Writes `svg` to `path` atomically (temporary file in the same folder, then rename).
+/// Writes `svg` to `path` whole or not at all (see [`crate::report::output::write`]).
 pub fn write_svg(path: &Path, svg: &str) -> Result<(), PlotError> {
-    let io_err = |source| PlotError::Io {
+    crate::report::output::write(path, svg.as_bytes()).map_err(|source| PlotError::Io {
         path: path.to_path_buf(),
         source,
-    };
-    let name = path.file_name().ok_or_else(|| {
-        io_err(std::io::Error::new(
-            std::io::ErrorKind::InvalidInput,
-            "the path has no file name",
-        ))
-    })?;
-    let mut tmp_name = std::ffi::OsString::from(".");
-    tmp_name.push(name);
-    tmp_name.push(format!(".{}.tmp", std::process::id()));
-    let tmp = path.with_file_name(tmp_name);
-    let result = std::fs::File::create(&tmp)
-        .and_then(|mut file| {
-            file.write_all(svg.as_bytes())?;
-            file.sync_all()
-        })
-        .and_then(|()| std::fs::rename(&tmp, path));
-    if let Err(e) = result {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(io_err(e));
-    }
-    Ok(())
+    })
 }
 
 type Res = Result<(), PlotError>;

@@ -1,0 +1,116 @@
+//! Output files: checked before an analysis starts, and written whole or not
+//! at all.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// Checks that `path` can be written: its directory exists and takes new
+/// files, and it is not a directory or a read-only file. Returns the file it
+/// names (links followed), to compare outputs with each other and with the
+/// case file.
+pub fn check(path: &Path) -> Result<PathBuf, String> {
+    match std::fs::metadata(path) {
+        Ok(m) if m.is_dir() => return Err("it is a directory".into()),
+        Ok(m) if m.is_file() && m.permissions().readonly() => {
+            return Err("the file is read-only".into())
+        }
+        // A device or a pipe is written in place.
+        Ok(m) if !m.is_file() => return std::fs::canonicalize(path).map_err(|e| e.to_string()),
+        _ => {}
+    }
+    let target = target(path)?;
+    let probe = temporary(&target)?;
+    std::fs::OpenOptions::new()
+        .write(true)
+        .create_new(true)
+        .open(&probe)
+        .map_err(|e| {
+            let dir = target.parent().unwrap_or(Path::new("."));
+            format!("cannot create a file in {} ({e})", dir.display())
+        })?;
+    let _ = std::fs::remove_file(&probe);
+    Ok(target)
+}
+
+/// Writes `bytes` to `path`: into a temporary file beside it, renamed into
+/// place when complete, so that a write cut off (a full disk) leaves the old
+/// file as it was. A device or a pipe is written in place.
+pub fn write(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    if std::fs::metadata(path).is_ok_and(|m| !m.is_file()) {
+        return std::fs::write(path, bytes);
+    }
+    let target = target(path).map_err(std::io::Error::other)?;
+    let tmp = temporary(&target).map_err(std::io::Error::other)?;
+    let result = std::fs::OpenOptions::new()
+        .write(true)
+        .create_new(true)
+        .open(&tmp)
+        .and_then(|mut file| {
+            file.write_all(bytes)?;
+            file.sync_all()
+        })
+        .and_then(|()| std::fs::rename(&tmp, &target));
+    if result.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    result
+}
+
+/// The file a path names: the path with its links followed if it exists,
+/// else its directory's (which must exist) joined with its name.
+fn target(path: &Path) -> Result<PathBuf, String> {
+    if let Ok(p) = std::fs::canonicalize(path) {
+        return Ok(p);
+    }
+    let name = path.file_name().ok_or("the path has no file name")?;
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    match std::fs::canonicalize(dir) {
+        Ok(d) if d.is_dir() => Ok(d.join(name)),
+        Ok(d) => Err(format!("{} is not a directory", d.display())),
+        Err(_) => Err(format!("the directory {} does not exist", dir.display())),
+    }
+}
+
+/// The temporary file beside `target`: `.NAME.PID.tmp`.
+fn temporary(target: &Path) -> Result<PathBuf, String> {
+    let name = target.file_name().ok_or("the path has no file name")?;
+    let mut tmp = std::ffi::OsString::from(".");
+    tmp.push(name);
+    tmp.push(format!(".{}.tmp", std::process::id()));
+    Ok(target.with_file_name(tmp))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn writes_whole_files_and_checks_paths() {
+        let dir = std::env::temp_dir().join(format!("aeroflutter-output-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("a.csv");
+        write(&path, b"one").unwrap();
+        write(&path, b"two").unwrap();
+        assert_eq!(std::fs::read_to_string(&path).unwrap(), "two");
+        assert_eq!(
+            std::fs::read_dir(&dir).unwrap().count(),
+            1,
+            "no temporary file"
+        );
+        assert_eq!(check(&path).unwrap(), std::fs::canonicalize(&path).unwrap());
+        let other = dir.join(".").join("b.csv");
+        assert_eq!(
+            check(&other).unwrap(),
+            std::fs::canonicalize(&dir).unwrap().join("b.csv")
+        );
+        assert!(!other.exists(), "the check leaves nothing behind");
+        assert!(check(&dir).unwrap_err().contains("directory"));
+        assert!(check(&dir.join("no/such/c.csv"))
+            .unwrap_err()
+            .contains("does not exist"));
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}
