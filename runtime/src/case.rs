@@ -214,6 +214,23 @@ impl Override {
             value: parse_value(value.trim()),
         })
     }
+
+    /// Whether this override gave the value of `key`: the same key, one
+    /// inside it or around it, or an entry's key set in every entry.
+    pub fn covers(&self, key: &str) -> bool {
+        let mut set = self.key.split('.').peekable();
+        for part in key.split('.') {
+            match set.peek() {
+                None => return true,
+                Some(s) if *s == part => {
+                    set.next();
+                }
+                Some(_) if part.parse::<usize>().is_ok() => {}
+                Some(_) => return false,
+            }
+        }
+        true
+    }
 }
 
 /// A command-line value as TOML: `1.5` is a float, `8` an integer, `x` a string.
@@ -247,25 +264,81 @@ pub fn parse(path: &Path, text: &str, overrides: &[Override]) -> Result<Case, In
         apply_override(&mut table, o)
             .map_err(|m| InputError::new(path, Some(&o.key), None, format!("--set: {m}")))?;
     }
-    let overridden: Vec<&str> = overrides.iter().map(|o| o.key.as_str()).collect();
-    let locate = |key: &str| -> Option<usize> {
-        if overridden
-            .iter()
-            .any(|o| key.starts_with(o) || o.starts_with(key))
-        {
-            None
-        } else {
-            locate_line(text, key)
-        }
-    };
+    let invalid =
+        |(key, msg): Invalid| InputError::new(path, Some(&key), None, msg).locate(text, overrides);
+    check_tables(&table).map_err(invalid)?;
     let raw: RawCase =
         serde_path_to_error::deserialize(toml::Value::Table(table)).map_err(|e| {
             let key = display_path(&e.path().to_string());
             let msg = first_line(&e.inner().to_string()).to_string();
             let (key, msg) = split_unknown_field(key, msg);
-            InputError::new(path, key.as_deref(), key.as_deref().and_then(locate), msg)
+            InputError::new(path, key.as_deref(), None, msg).locate(text, overrides)
         })?;
-    validate(path, raw).map_err(|(key, msg)| InputError::new(path, Some(&key), locate(&key), msg))
+    validate(path, raw).map_err(invalid)
+}
+
+/// The keys that hold tables, and those that hold arrays of tables: serde
+/// would read a table's keys from an array too (`air = [5.0]` as density 5).
+const TABLES: [&str; 6] = [
+    "structure",
+    "structure.section",
+    "expansion",
+    "air",
+    "analysis",
+    "sweep",
+];
+const TABLE_ARRAYS: [&str; 2] = ["structure.segment", "structure.station"];
+
+/// Checks that each table key holds a table, and each array of tables tables.
+fn check_tables(table: &toml::Table) -> Result<(), Invalid> {
+    let get = |key: &str| {
+        let (parent, name) = key.rsplit_once('.').unwrap_or(("", key));
+        let parent = match parent {
+            "" => Some(table),
+            p => table.get(p).and_then(toml::Value::as_table),
+        };
+        parent.and_then(|t| t.get(name))
+    };
+    for key in TABLES {
+        match get(key) {
+            Some(v) if !v.is_table() => {
+                return Err(bad(
+                    key,
+                    format!(
+                        "must be a table ([{key}] and its keys), not {}",
+                        v.type_str()
+                    ),
+                ))
+            }
+            _ => {}
+        }
+    }
+    for key in TABLE_ARRAYS {
+        match get(key) {
+            Some(toml::Value::Array(items)) => {
+                if let Some(i) = items.iter().position(|v| !v.is_table()) {
+                    return Err(bad(
+                        format!("{key}.{}", i + 1),
+                        format!(
+                            "must be a table of section keys ([[{key}]]), not {}",
+                            items[i].type_str()
+                        ),
+                    ));
+                }
+            }
+            Some(v) => {
+                return Err(bad(
+                    key,
+                    format!(
+                        "must be an array of tables ([[{key}]] entries), not {}",
+                        v.type_str()
+                    ),
+                ))
+            }
+            None => {}
+        }
+    }
+    Ok(())
 }
 
 /// serde reports an unknown key as a message about its parent; move the key into the path.
@@ -317,42 +390,114 @@ fn line_of(text: &str, offset: usize) -> usize {
 }
 
 /// The line of a dotted key (`structure.segment.3.mass_per_length`, entries
-/// counted from 1) in TOML written with table headers, as case files are.
+/// counted from 1) in TOML text: where the key is written, or for an
+/// `[[array]]` entry its header.
 pub fn locate_line(text: &str, key: &str) -> Option<usize> {
-    let target: Vec<&str> = key.split('.').collect();
-    let mut prefix: Vec<String> = Vec::new();
-    let mut counts: std::collections::HashMap<String, usize> = Default::default();
-    let mut header_line = None;
-    for (n, raw) in text.lines().enumerate() {
-        let line = raw.split('#').next().unwrap_or("").trim();
-        if let Some(h) = line.strip_prefix("[[").and_then(|l| l.strip_suffix("]]")) {
-            let name = h.trim().to_string();
-            let c = counts.entry(name.clone()).or_insert(0);
-            *c += 1;
-            prefix = name.split('.').map(str::to_string).collect();
-            prefix.push(c.to_string());
-        } else if let Some(h) = line.strip_prefix('[').and_then(|l| l.strip_suffix(']')) {
-            prefix = h.trim().split('.').map(str::to_string).collect();
-        } else if let Some((k, _)) = line.split_once('=') {
-            let mut full = prefix.clone();
-            full.extend(k.trim().trim_matches('"').split('.').map(str::to_string));
-            if full.iter().map(String::as_str).eq(target.iter().copied()) {
-                return Some(n + 1);
-            }
-            continue;
-        } else {
-            continue;
-        }
-        if prefix.iter().map(String::as_str).eq(target.iter().copied()) {
-            header_line = Some(n + 1);
-        }
-    }
-    header_line
+    let parts: Vec<&str> = key.split('.').collect();
+    read_located(text)?.find(&parts).map(|at| line_of(text, at))
 }
 
-/// Sets a dotted key in the table. A key through an array of tables without an
-/// index (`structure.segment.cg_offset`) sets it in every entry; with an index
-/// (`structure.segment.3.cg_offset`, counted from 1) in that entry only.
+/// TOML read for where its keys are written: each key with its byte span,
+/// each array entry with its own.
+enum Located {
+    Value,
+    Table(Vec<(toml::Spanned<String>, Located)>),
+    Array(Vec<toml::Spanned<Located>>),
+}
+
+impl Located {
+    /// The byte offset of a dotted path (entries counted from 1).
+    fn find(&self, parts: &[&str]) -> Option<usize> {
+        let (head, rest) = parts.split_first()?;
+        let (at, next) = match self {
+            Located::Table(entries) => {
+                let (k, v) = entries.iter().find(|(k, _)| k.get_ref() == head)?;
+                (k.span().start, v)
+            }
+            Located::Array(items) => {
+                let item = items.get(head.parse::<usize>().ok()?.checked_sub(1)?)?;
+                (item.span().start, item.get_ref())
+            }
+            Located::Value => return None,
+        };
+        if rest.is_empty() {
+            Some(at)
+        } else {
+            next.find(rest)
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for Located {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Visit;
+        impl<'de> serde::de::Visitor<'de> for Visit {
+            type Value = Located;
+            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str("a TOML value")
+            }
+            fn visit_bool<E>(self, _: bool) -> Result<Located, E> {
+                Ok(Located::Value)
+            }
+            fn visit_i64<E>(self, _: i64) -> Result<Located, E> {
+                Ok(Located::Value)
+            }
+            fn visit_u64<E>(self, _: u64) -> Result<Located, E> {
+                Ok(Located::Value)
+            }
+            fn visit_f64<E>(self, _: f64) -> Result<Located, E> {
+                Ok(Located::Value)
+            }
+            fn visit_str<E>(self, _: &str) -> Result<Located, E> {
+                Ok(Located::Value)
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(
+                self,
+                mut m: A,
+            ) -> Result<Located, A::Error> {
+                let mut entries = Vec::new();
+                while let Some(entry) = m.next_entry()? {
+                    entries.push(entry);
+                }
+                Ok(Located::Table(entries))
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(
+                self,
+                mut s: A,
+            ) -> Result<Located, A::Error> {
+                let mut items = Vec::new();
+                while let Some(item) = s.next_element()? {
+                    items.push(item);
+                }
+                Ok(Located::Array(items))
+            }
+        }
+        d.deserialize_any(Visit)
+    }
+}
+
+/// Reads TOML text with spans. A datetime (never a case value) cannot be read
+/// so: each is blanked to a number of the same width, which keeps every
+/// offset, and the text read again.
+fn read_located(text: &str) -> Option<Located> {
+    let mut text = std::borrow::Cow::Borrowed(text);
+    for _ in 0..64 {
+        match toml::from_str(&text) {
+            Ok(located) => return Some(located),
+            Err(e) => {
+                let span = e.span()?;
+                let value = text.get(span.clone())?;
+                if value.contains('\n') || value.trim() == "0" {
+                    return None;
+                }
+                let blank = format!("{:<1$}", 0, value.len());
+                text.to_mut().replace_range(span, &blank);
+            }
+        }
+    }
+    None
+}
+
 /// Checks that a dotted key, where the case text holds it, holds a number in
 /// every entry it names (array-of-table entries are broadcast as in
 /// overrides). A key the text does not hold passes: reading the case with
@@ -402,6 +547,9 @@ fn collect_values<'a>(value: &'a toml::Value, parts: &[&str], out: &mut Vec<&'a 
     }
 }
 
+/// Sets a dotted key in the table. A key through an array of tables without an
+/// index (`structure.segment.cg_offset`) sets it in every entry; with an index
+/// (`structure.segment.3.cg_offset`, counted from 1) in that entry only.
 fn apply_override(table: &mut toml::Table, o: &Override) -> Result<(), String> {
     let parts: Vec<&str> = o.key.split('.').collect();
     set_in(table, &parts, &o.value)
