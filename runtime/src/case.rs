@@ -1053,9 +1053,12 @@ fn section(
         ));
     }
     let b = 0.5 * chord;
-    let cg_offset = match (s.cg_offset, s.cg_position) {
-        (Some(x), None) => finite(&format!("{key}.cg_offset"), x)?,
-        (None, Some(e)) => b * (finite(&format!("{key}.cg_position"), e)? - a),
+    let (cg_key, cg_offset) = match (s.cg_offset, s.cg_position) {
+        (Some(x), None) => ("cg_offset", finite(&format!("{key}.cg_offset"), x)?),
+        (None, Some(e)) => (
+            "cg_position",
+            b * (finite(&format!("{key}.cg_position"), e)? - a),
+        ),
         (None, None) => {
             return Err(bad(
                 format!("{key}.cg_offset"),
@@ -1069,6 +1072,19 @@ fn section(
             ))
         }
     };
+    // Parallel axes: the inertia about the elastic axis is the inertia about
+    // the centre of gravity, which is positive, plus m x_cg².
+    let least = mass * cg_offset * cg_offset;
+    if polar <= least {
+        return Err(bad(
+            format!("{key}.{cg_key}"),
+            format!(
+                "puts the centre of gravity {cg_offset} m from the elastic axis, so `{key}.polar_inertia` \
+                 (= {polar} kg m) must exceed `{key}.mass_per_length` × cg_offset² = {least} kg m \
+                 (parallel axis theorem); one of the two is wrong"
+            ),
+        ));
+    }
     let stiffness = |name: &str,
                      direct: Option<f64>,
                      modulus_name: &str,
