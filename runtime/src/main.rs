@@ -2,34 +2,17 @@
 
 use aeroflutter::case::{self, Case, Override};
 use aeroflutter::error::{AnalysisError, Error, InputError};
-use aeroflutter::flutter::{self, Method};
+use aeroflutter::flutter::{self, FlutterAnalysis, Method};
 use aeroflutter::model::{rad_s_to_rpm, rpm_to_rad_s, Model};
 use aeroflutter::modes::Mode;
 use aeroflutter::report;
-use aeroflutter::report::plot;
+use aeroflutter::report::{output, plot};
 use clap::{ArgGroup, Args, Parser, Subcommand};
 use serde_json::json;
+use std::fmt::Display;
+use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-
-/// `print!` that ends the program quietly when stdout is closed (`aeroflutter … | head`).
-macro_rules! out {
-    ($($arg:tt)*) => {{
-        use std::io::Write as _;
-        if write!(std::io::stdout(), $($arg)*).is_err() {
-            std::process::exit(0);
-        }
-    }};
-}
-
-/// `println!` that ends the program quietly when stdout is closed.
-macro_rules! outln {
-    () => { out!("\n") };
-    ($($arg:tt)*) => {{
-        out!($($arg)*);
-        out!("\n");
-    }};
-}
 
 #[derive(Parser)]
 #[command(
@@ -64,20 +47,59 @@ struct MethodArgs {
     #[arg(long)]
     method: Option<String>,
     /// Inflow states, for the methods that have them.
-    #[arg(long)]
-    states: Option<usize>,
+    #[arg(long, allow_negative_numbers = true)]
+    states: Option<i64>,
 }
 
 impl MethodArgs {
-    /// `--method`, else the case's analysis.method, else theodorsen-k.
-    fn method(&self, case: &Case) -> Result<Method, Error> {
-        let name = self
-            .method
-            .clone()
-            .or_else(|| case.analysis.method.clone())
-            .unwrap_or_else(|| "theodorsen-k".to_string());
-        Method::parse(&name).map_err(|m| usage(&case.file, "--method", m))
+    /// The method (`--method`, else the case's analysis.method, else
+    /// theodorsen-k) and `--states`.
+    fn resolve(&self, case: &Case) -> Result<(Method, Option<usize>), Error> {
+        let method = match (&self.method, &case.analysis.method) {
+            (Some(m), _) => Method::parse(m).map_err(|msg| usage(&case.file, "--method", msg))?,
+            (None, Some(m)) => Method::parse(m)
+                .map_err(|msg| InputError::new(&case.file, Some("analysis.method"), None, msg))?,
+            (None, None) => Method::TheodorsenK,
+        };
+        let states = self
+            .states
+            .map(|n| positive_integer(&case.file, "--states", n))
+            .transpose()?;
+        Ok((method, states))
     }
+
+    /// Runs the analysis. The analysis names `analysis.method` and
+    /// `analysis.states` when it rejects them; a value given by an option is
+    /// named as the option.
+    fn analyse(
+        &self,
+        case: &Case,
+        method: Method,
+        states: Option<usize>,
+    ) -> Result<FlutterAnalysis, Error> {
+        flutter::analyse(case, method, states).map_err(|e| match e {
+            Error::Input(mut e) => {
+                let option = match e.key.as_deref() {
+                    Some("analysis.method") if self.method.is_some() => Some("--method"),
+                    Some("analysis.states") if states.is_some() => Some("--states"),
+                    _ => None,
+                };
+                if let Some(option) = option {
+                    e.key = Some(option.to_string());
+                }
+                e.into()
+            }
+            e => e,
+        })
+    }
+}
+
+/// A count option's value, which must be a positive integer.
+fn positive_integer(file: &Path, option: &str, n: i64) -> Result<usize, Error> {
+    usize::try_from(n)
+        .ok()
+        .filter(|n| *n > 0)
+        .ok_or_else(|| usage(file, option, format!("must be a positive integer, not {n}")))
 }
 
 #[derive(Subcommand)]
@@ -90,10 +112,10 @@ enum Command {
         #[command(flatten)]
         common: Common,
         /// How many modes to report.
-        #[arg(long, default_value_t = 6)]
-        count: usize,
+        #[arg(long, default_value_t = 6, allow_negative_numbers = true)]
+        count: i64,
         /// Rotor speed in rpm (rotor cases; default: the case's nominal rotor speed).
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true)]
         rpm: Option<f64>,
     },
     /// Flutter boundary: damping and frequency of every mode across the sweep (V-g, V-ω).
@@ -120,7 +142,10 @@ enum Command {
         after_help = "One --set takes a comma-separated list of numbers: the swept key (dotted path; an \
                             array-of-tables key without an index sets every entry). Other --set options fix keys.\n\n\
                             Example:\n  aeroflutter sweep cases/couch.toml --set structure.station.elastic_axis=-0.7,-0.5,-0.3,-0.1 \
-                            --method wagner-p --plot couch-a.svg"
+                            --method wagner-p --plot couch-a.svg\n\n\
+                            A value whose case or analysis fails is reported (a warning on stderr, `failed` in the table, \
+                            an `error` in its JSON row, no CSV row, a gap in the plot) and the other values are kept: \
+                            the exit status is then 0. When every value fails, the sweep fails with the first error."
     )]
     Sweep {
         #[command(flatten)]
@@ -142,11 +167,11 @@ enum Command {
         #[command(flatten)]
         common: Common,
         /// Rotor speeds FROM:TO:POINTS in rpm.
-        #[arg(long, value_name = "FROM:TO:POINTS")]
+        #[arg(long, value_name = "FROM:TO:POINTS", allow_hyphen_values = true)]
         rpm: String,
         /// How many modes to follow.
-        #[arg(long, default_value_t = 6)]
-        count: usize,
+        #[arg(long, default_value_t = 6, allow_negative_numbers = true)]
+        count: i64,
         /// Write the fan plot (SVG) to this file.
         #[arg(long, value_name = "FILE.svg")]
         plot: Option<PathBuf>,
@@ -182,13 +207,79 @@ enum Command {
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
-    match run(cli) {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => return clap_exit(&e),
+    };
+    match run(&cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("aeroflutter: {e}");
+            let e = match cli.command.common() {
+                Some(common) => explain(common, e),
+                None => e,
+            };
+            say(&e);
             ExitCode::from(e.exit_code() as u8)
         }
+    }
+}
+
+/// Writes one line to stderr. A closed stderr is ignored: `eprintln!` would panic.
+fn say(message: impl Display) {
+    let _ = writeln!(std::io::stderr(), "aeroflutter: {message}");
+}
+
+/// Prints clap's help, version or usage error; help that cannot be written
+/// (a full device) is an error, a closed pipe is not.
+fn clap_exit(e: &clap::Error) -> ExitCode {
+    match e.print().and_then(|()| std::io::stdout().flush()) {
+        Err(w) if !e.use_stderr() && w.kind() != std::io::ErrorKind::BrokenPipe => {
+            say(format!("cannot write to standard output ({w})"));
+            ExitCode::FAILURE
+        }
+        _ => ExitCode::from(e.exit_code() as u8),
+    }
+}
+
+/// Writes the command's output on stdout. A closed pipe (`aeroflutter … | head`)
+/// ends quietly; any other failure (a full device) is an error.
+fn emit(text: &str) -> Result<(), Error> {
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(Error::Analysis(
+            AnalysisError(format!("cannot write to standard output ({e})")),
+        )),
+        _ => Ok(()),
+    }
+}
+
+impl Command {
+    /// The case options of the commands that read a case.
+    fn common(&self) -> Option<&Common> {
+        match self {
+            Command::Modes { common, .. }
+            | Command::Fan { common, .. }
+            | Command::Flutter { common, .. }
+            | Command::Sweep { common, .. } => Some(common),
+            Command::Init { .. } | Command::Schema => None,
+        }
+    }
+}
+
+/// Gives an input error its line in the case file, unless a `--set` gave the
+/// key's value.
+fn explain(common: &Common, e: Error) -> Error {
+    let Error::Input(e) = e else { return e };
+    match std::fs::read_to_string(&common.case) {
+        Ok(text) if e.file == common.case => {
+            let overrides: Vec<Override> = common
+                .set
+                .iter()
+                .filter_map(|s| Override::parse(s).ok())
+                .collect();
+            e.locate(&text, &overrides).into()
+        }
+        _ => e.into(),
     }
 }
 
@@ -205,8 +296,57 @@ fn usage(file: &Path, option: &str, message: impl Into<String>) -> Error {
     Error::Input(InputError::new(file, Some(option), None, message))
 }
 
-fn run(cli: Cli) -> Result<(), Error> {
-    match cli.command {
+/// Checks the output files before the analysis: each can be written, none is
+/// the case file, and no two options name the same file.
+fn check_outputs(case: &Path, outputs: &[(&str, Option<&Path>)]) -> Result<(), Error> {
+    let case_file = std::fs::canonicalize(case).ok();
+    let mut seen: Vec<(&str, PathBuf)> = Vec::new();
+    for &(option, path) in outputs {
+        let Some(path) = path else { continue };
+        let file = output::check(path).map_err(|m| {
+            usage(
+                case,
+                option,
+                format!("cannot write {}: {m}", path.display()),
+            )
+        })?;
+        if case_file.as_ref() == Some(&file) {
+            return Err(usage(
+                case,
+                option,
+                format!(
+                    "{} is the case file itself; writing it would destroy the case",
+                    path.display()
+                ),
+            ));
+        }
+        if let Some((other, _)) = seen.iter().find(|(_, f)| *f == file) {
+            return Err(usage(
+                case,
+                option,
+                format!(
+                    "names the same file as {other} ({}); give each output its own file",
+                    path.display()
+                ),
+            ));
+        }
+        seen.push((option, file));
+    }
+    Ok(())
+}
+
+/// Writes one output file, whole or not at all.
+fn write_file(path: &Path, bytes: &[u8]) -> Result<(), Error> {
+    output::write(path, bytes).map_err(|e| {
+        Error::Analysis(AnalysisError(format!(
+            "cannot write {} ({e})",
+            path.display()
+        )))
+    })
+}
+
+fn run(cli: &Cli) -> Result<(), Error> {
+    match &cli.command {
         Command::Init { wing, rotor, force } => {
             let (path, template, next) = match (wing, rotor) {
                 (Some(p), _) => (p, aeroflutter::templates::WING, "flutter"),
@@ -219,26 +359,22 @@ fn run(cli: Cli) -> Result<(), Error> {
                     ))
                 }
             };
-            init(&path, template, force)?;
-            outln!(
-                "Wrote {}; run: aeroflutter {next} {}",
+            init(path, template, *force)?;
+            emit(&format!(
+                "Wrote {}; run: aeroflutter {next} {}\n",
                 path.display(),
                 path.display()
-            );
-            Ok(())
+            ))
         }
-        Command::Schema => {
-            outln!(
-                "{}",
-                serde_json::to_string_pretty(&aeroflutter::schema::case_schema())
-                    .unwrap_or_default()
-            );
-            Ok(())
-        }
+        Command::Schema => emit(&format!(
+            "{}\n",
+            serde_json::to_string_pretty(&aeroflutter::schema::case_schema()).unwrap_or_default()
+        )),
         Command::Modes { common, count, rpm } => {
-            let case = load(&common)?;
+            let count = positive_integer(&common.case, "--count", *count)?;
+            let case = load(common)?;
             let model = Model::new(&case);
-            let omega = match rpm {
+            let omega = match *rpm {
                 Some(r) if !(r.is_finite() && r >= 0.0) => {
                     return Err(usage(
                         &common.case,
@@ -255,14 +391,13 @@ fn run(cli: Cli) -> Result<(), Error> {
             let modes = model.modes(omega)?;
             let modes = &modes[..count.min(modes.len())];
             if common.json {
-                outln!(
-                    "{}",
+                emit(&format!(
+                    "{}\n",
                     serde_json::to_string_pretty(&modes_json(modes)).unwrap_or_default()
-                );
+                ))
             } else {
-                print_modes(&case, omega, modes);
+                emit(&modes_table(&case, omega, modes))
             }
-            Ok(())
         }
         Command::Flutter {
             common,
@@ -271,173 +406,181 @@ fn run(cli: Cli) -> Result<(), Error> {
             locus,
             csv,
         } => {
-            let case = load(&common)?;
-            let method = analysis.method(&case)?;
-            let analysis = flutter::analyse(&case, method, analysis.states)?;
+            let case = load(common)?;
+            let (method, states) = analysis.resolve(&case)?;
+            if locus.is_some() && method.is_k_type() {
+                return Err(locus_refused(&common.case));
+            }
+            check_outputs(
+                &common.case,
+                &[
+                    ("--csv", csv.as_deref()),
+                    ("--plot", plot_path.as_deref()),
+                    ("--locus", locus.as_deref()),
+                ],
+            )?;
+            let analysis = analysis.analyse(&case, method, states)?;
             for w in &analysis.warnings {
-                eprintln!("aeroflutter: warning: {w}");
+                say(format!("warning: {w}"));
             }
-            if let Some(path) = &csv {
-                write_file(path, &report::flutter::csv(&analysis))?;
+            // Every output is made before any is written.
+            let mut files = Vec::new();
+            if let Some(path) = csv {
+                files.push((path, report::flutter::csv(&analysis)));
             }
-            if let Some(path) = &plot_path {
-                let svg = plot::vg_svg(&report::flutter::vg_plot(&case, &analysis), 900, 760)
-                    .map_err(plot_error)?;
-                plot::write_svg(path, &svg).map_err(plot_error)?;
+            if let Some(path) = plot_path {
+                let vg = report::flutter::vg_plot(&case, &analysis);
+                files.push((path, plot::vg_svg(&vg, 900, 760).map_err(plot_error)?));
             }
-            if let Some(path) = &locus {
-                let locus = report::flutter::locus_plot(&case, &analysis).ok_or_else(|| {
-                    usage(
-                        &common.case,
-                        "--locus",
-                        "a root locus needs a p-type method (the k method has no roots p)",
-                    )
-                })?;
-                let svg = plot::locus_svg(&locus, 900, 700).map_err(plot_error)?;
-                plot::write_svg(path, &svg).map_err(plot_error)?;
+            if let Some(path) = locus {
+                let locus = report::flutter::locus_plot(&case, &analysis)
+                    .ok_or_else(|| locus_refused(&common.case))?;
+                files.push((path, plot::locus_svg(&locus, 900, 700).map_err(plot_error)?));
+            }
+            for (path, text) in &files {
+                write_file(path, text.as_bytes())?;
             }
             if common.json {
-                outln!(
-                    "{}",
+                emit(&format!(
+                    "{}\n",
                     serde_json::to_string_pretty(&report::flutter::analysis_json(&case, &analysis))
                         .unwrap_or_default()
-                );
+                ))
             } else {
-                out!("{}", report::flutter::table(&case, &analysis));
+                emit(&report::flutter::table(&case, &analysis))
             }
-            Ok(())
         }
         Command::Sweep {
             common,
             analysis,
             plot: plot_path,
             csv,
-        } => sweep(&common, &analysis, plot_path.as_deref(), csv.as_deref()),
+        } => sweep(common, analysis, plot_path.as_deref(), csv.as_deref()),
         Command::Fan {
             common,
             rpm,
             count,
             plot: plot_path,
             csv,
-        } => {
-            let case = load(&common)?;
-            let model = Model::new(&case);
-            if model.nominal_rotor_speed() == 0.0 {
-                return Err(usage(
-                    &common.case,
-                    "fan",
-                    "a fan diagram needs a rotor case (structure.kind = \"rotor\")",
-                ));
-            }
-            let speeds = parse_range(&rpm).map_err(|m| usage(&common.case, "--rpm", m))?;
-            let mut table: Vec<Vec<Mode>> = Vec::with_capacity(speeds.len());
-            for r in &speeds {
-                let modes = model.modes(rpm_to_rad_s(*r))?;
-                table.push(modes.into_iter().take(count).collect());
-            }
-            if let Some(path) = &csv {
-                let mut out = String::from(
-                    "rotor_speed_rpm,mode,kind,frequency_rad_s,frequency_hz,per_rev\n",
-                );
-                for (r, modes) in speeds.iter().zip(&table) {
-                    for m in modes {
-                        let per_rev = if *r > 0.0 {
-                            m.frequency / rpm_to_rad_s(*r)
-                        } else {
-                            f64::NAN
-                        };
-                        out.push_str(&format!(
-                            "{r},{},{},{},{},{per_rev}\n",
-                            m.index,
-                            m.kind.name(),
-                            m.frequency,
-                            m.frequency_hz()
-                        ));
-                    }
-                }
-                write_file(path, &out)?;
-            }
-            if let Some(path) = &plot_path {
-                let n = table.iter().map(Vec::len).min().unwrap_or(0);
-                let fan = plot::FanPlot {
-                    title: format!("{}: fan diagram", case.title),
-                    rpm: speeds.clone(),
-                    modes: (0..n)
-                        .map(|i| {
-                            let kind = table.last().map(|m| m[i].kind.name()).unwrap_or("");
-                            (
-                                format!("mode {} ({kind})", i + 1),
-                                table.iter().map(|m| m[i].frequency).collect(),
-                            )
-                        })
-                        .collect(),
-                    per_rev: 8,
-                    nominal_rpm: Some(rad_s_to_rpm(model.nominal_rotor_speed())),
-                };
-                let svg = plot::fan_svg(&fan, 900, 600).map_err(plot_error)?;
-                plot::write_svg(path, &svg).map_err(plot_error)?;
-            }
-            if common.json {
-                let rows: Vec<_> = speeds
-                    .iter()
-                    .zip(&table)
-                    .map(|(r, m)| json!({"rotor_speed_rpm": r, "modes": modes_json(m)["modes"]}))
-                    .collect();
-                outln!(
-                    "{}",
-                    serde_json::to_string_pretty(&json!({ "fan": rows })).unwrap_or_default()
-                );
-            } else {
-                out!("{:>12}", "Ω (rpm)");
-                for i in 0..count {
-                    out!("{:>14}", format!("ω{} (rad/s)", i + 1));
-                }
-                outln!();
-                for (r, modes) in speeds.iter().zip(&table) {
-                    out!("{r:>12.2}");
-                    for m in modes {
-                        out!("{:>14.3}", m.frequency);
-                    }
-                    outln!();
-                }
-            }
-            Ok(())
-        }
+        } => fan(common, rpm, *count, plot_path.as_deref(), csv.as_deref()),
     }
 }
 
-/// Writes a template case; refuses to replace an existing file unless `force`.
-fn init(path: &Path, template: &str, force: bool) -> Result<(), Error> {
-    use std::io::Write;
-    let opened = if force {
-        std::fs::File::create(path)
-    } else {
-        std::fs::OpenOptions::new()
-            .write(true)
-            .create_new(true)
-            .open(path)
-    };
-    let mut file = opened.map_err(|e| {
-        if e.kind() == std::io::ErrorKind::AlreadyExists {
-            Error::Input(InputError::new(
-                path,
-                None,
-                None,
-                "the file exists; pass --force to overwrite it",
-            ))
-        } else {
-            Error::Analysis(AnalysisError(format!(
-                "cannot write {} ({e})",
-                path.display()
-            )))
+fn locus_refused(file: &Path) -> Error {
+    usage(
+        file,
+        "--locus",
+        "a root locus needs a p-type method (the k method has no roots p)",
+    )
+}
+
+/// `aeroflutter fan`: natural frequencies against rotor speed.
+fn fan(
+    common: &Common,
+    rpm: &str,
+    count: i64,
+    plot_path: Option<&Path>,
+    csv: Option<&Path>,
+) -> Result<(), Error> {
+    let count = positive_integer(&common.case, "--count", count)?;
+    let case = load(common)?;
+    let model = Model::new(&case);
+    if model.nominal_rotor_speed() == 0.0 {
+        return Err(usage(
+            &common.case,
+            "fan",
+            "a fan diagram needs a rotor case (structure.kind = \"rotor\")",
+        ));
+    }
+    let speeds = parse_range(rpm).map_err(|m| usage(&common.case, "--rpm", m))?;
+    check_outputs(&common.case, &[("--csv", csv), ("--plot", plot_path)])?;
+    let mut table: Vec<Vec<Mode>> = Vec::with_capacity(speeds.len());
+    for r in &speeds {
+        let modes = model.modes(rpm_to_rad_s(*r))?;
+        table.push(modes.into_iter().take(count).collect());
+    }
+    let mut files = Vec::new();
+    if let Some(path) = csv {
+        let mut out =
+            String::from("rotor_speed_rpm,mode,kind,frequency_rad_s,frequency_hz,per_rev\n");
+        for (r, modes) in speeds.iter().zip(&table) {
+            for m in modes {
+                let per_rev = if *r > 0.0 {
+                    m.frequency / rpm_to_rad_s(*r)
+                } else {
+                    f64::NAN
+                };
+                out.push_str(&format!(
+                    "{r},{},{},{},{},{per_rev}\n",
+                    m.index,
+                    m.kind.name(),
+                    m.frequency,
+                    m.frequency_hz()
+                ));
+            }
         }
-    })?;
-    file.write_all(template.as_bytes()).map_err(|e| {
-        Error::Analysis(AnalysisError(format!(
-            "cannot write {} ({e})",
-            path.display()
-        )))
-    })
+        files.push((path, out));
+    }
+    if let Some(path) = plot_path {
+        let n = table.iter().map(Vec::len).min().unwrap_or(0);
+        let fan = plot::FanPlot {
+            title: format!("{}: fan diagram", case.title),
+            rpm: speeds.clone(),
+            modes: (0..n)
+                .map(|i| {
+                    let kind = table.last().map(|m| m[i].kind.name()).unwrap_or("");
+                    (
+                        format!("mode {} ({kind})", i + 1),
+                        table.iter().map(|m| m[i].frequency).collect(),
+                    )
+                })
+                .collect(),
+            per_rev: 8,
+            nominal_rpm: Some(rad_s_to_rpm(model.nominal_rotor_speed())),
+        };
+        files.push((path, plot::fan_svg(&fan, 900, 600).map_err(plot_error)?));
+    }
+    for (path, text) in &files {
+        write_file(path, text.as_bytes())?;
+    }
+    if common.json {
+        let rows: Vec<_> = speeds
+            .iter()
+            .zip(&table)
+            .map(|(r, m)| json!({"rotor_speed_rpm": r, "modes": modes_json(m)["modes"]}))
+            .collect();
+        return emit(&format!(
+            "{}\n",
+            serde_json::to_string_pretty(&json!({ "fan": rows })).unwrap_or_default()
+        ));
+    }
+    let mut out = format!("{:>12}", "Ω (rpm)");
+    for i in 0..count {
+        out.push_str(&format!("{:>14}", format!("ω{} (rad/s)", i + 1)));
+    }
+    out.push('\n');
+    for (r, modes) in speeds.iter().zip(&table) {
+        out.push_str(&format!("{r:>12.2}"));
+        for m in modes {
+            out.push_str(&format!("{:>14.3}", m.frequency));
+        }
+        out.push('\n');
+    }
+    emit(&out)
+}
+
+/// Writes a template case, whole or not at all; refuses to replace an
+/// existing file unless `force`.
+fn init(path: &Path, template: &str, force: bool) -> Result<(), Error> {
+    if !force && std::fs::symlink_metadata(path).is_ok() {
+        return Err(Error::Input(InputError::new(
+            path,
+            None,
+            None,
+            "the file exists; pass --force to overwrite it",
+        )));
+    }
+    write_file(path, template.as_bytes())
 }
 
 /// The swept key, its values (number and TOML value) and the fixed overrides.
@@ -504,7 +647,9 @@ fn sweep_overrides(common: &Common) -> Result<SweptKey, Error> {
     Ok((key, values, fixed))
 }
 
-/// `aeroflutter sweep`: one flutter analysis per value of a case key.
+/// `aeroflutter sweep`: one flutter analysis per value of a case key. A value
+/// that fails is reported and the others kept; the sweep fails only when
+/// every value does.
 fn sweep(
     common: &Common,
     analysis: &MethodArgs,
@@ -520,8 +665,7 @@ fn sweep(
         InputError::new(file, None, None, format!("cannot read the case file ({e})"))
     })?;
     case::check_numeric_key(&text, &key).map_err(|m| usage(file, &key, m))?;
-    // Every value's case is read first, so bad input stops the sweep before any analysis.
-    let cases = tokens
+    let cases: Vec<Result<Case, Error>> = tokens
         .iter()
         .map(|(_, value)| {
             let mut overrides = fixed.clone();
@@ -531,44 +675,66 @@ fn sweep(
             });
             case::parse(file, &text, &overrides).map_err(Error::from)
         })
-        .collect::<Result<Vec<Case>, Error>>()?;
+        .collect();
     // Every value shares the case's method: the swept key is numeric.
-    let method = match cases.first() {
-        Some(c) => analysis.method(c)?,
-        None => return Err(usage(file, "--set", "the sweep has no values")),
+    let (method, states) = match cases.iter().find_map(|c| c.as_ref().ok()) {
+        Some(c) => analysis.resolve(c)?,
+        None => return Err(first_error(cases)),
     };
-    let states = analysis.states;
+    check_outputs(file, &[("--csv", csv), ("--plot", plot_path)])?;
     let bar = std::io::stderr().is_terminal().then(|| {
         let b = indicatif::ProgressBar::new(cases.len() as u64);
         b.set_message(format!("sweeping {key}"));
         b
     });
-    let results = cases
+    let runs: Vec<Result<(&Case, FlutterAnalysis), Error>> = cases
         .par_iter()
         .map(|c| {
-            let r = flutter::analyse(c, method, states);
+            let c = c.as_ref().map_err(Clone::clone)?;
+            let r = analysis.analyse(c, method, states);
             if let Some(b) = &bar {
                 b.inc(1);
             }
-            r
+            Ok((c, r?))
         })
-        .collect::<Vec<_>>();
+        .collect();
     if let Some(b) = &bar {
         b.finish_and_clear();
     }
-    let analyses = results.into_iter().collect::<Result<Vec<_>, Error>>()?;
-    for (v, a) in values.iter().zip(&analyses) {
-        for w in &a.warnings {
-            eprintln!("aeroflutter: warning: {key} = {v}: {w}");
+    if runs.iter().all(Result::is_err) {
+        return Err(first_error(runs));
+    }
+    let runs: Vec<Result<(&Case, FlutterAnalysis), Error>> = runs
+        .into_iter()
+        .map(|r| r.map_err(|e| explain(common, e)))
+        .collect();
+    for (v, r) in values.iter().zip(&runs) {
+        match r {
+            Ok((_, a)) => {
+                for w in &a.warnings {
+                    say(format!("warning: {key} = {v}: {w}"));
+                }
+            }
+            Err(e) => say(format!(
+                "warning: {key} = {v} failed; the other values are kept: {e}"
+            )),
         }
     }
-    let first = cases.first().zip(analyses.first());
+    let done: Vec<(f64, &Case, &FlutterAnalysis)> = values
+        .iter()
+        .zip(&runs)
+        .filter_map(|(v, r)| r.as_ref().ok().map(|(c, a)| (*v, *c, a)))
+        .collect();
+    let Some(&(_, c0, a0)) = done.first() else {
+        return Err(first_error(runs));
+    };
+    let mut files = Vec::new();
     if let Some(path) = csv {
         let mut out = format!(
             "{key},{},frequency_rad_s,frequency_hz,mode,kind\n",
-            first.map_or("flutter", |(_, a)| boundary_column(a))
+            boundary_column(a0)
         );
-        for (v, a) in values.iter().zip(&analyses) {
+        for (v, _, a) in &done {
             for p in &a.flutter {
                 out.push_str(&format!(
                     "{v},{},{},{},{},{}\n",
@@ -580,9 +746,9 @@ fn sweep(
                 ));
             }
         }
-        write_file(path, &out)?;
+        files.push((path, out));
     }
-    if let (Some(path), Some((c0, a0))) = (plot_path, first) {
+    if let Some(path) = plot_path {
         let (var, unit) = report::flutter::variable_label(a0.variable);
         let sp = plot::SweepPlot {
             title: format!("{}: flutter boundary against {key}", c0.title),
@@ -592,50 +758,67 @@ fn sweep(
             curves: vec![plot::SweepCurve {
                 name: method.name().to_string(),
                 x: values.clone(),
-                y: analyses
+                y: runs
                     .iter()
-                    .map(|a| {
-                        a.flutter
-                            .first()
-                            .map(|p| report::flutter::display_speed(a.variable, p.speed))
+                    .map(|r| {
+                        let (_, a) = r.as_ref().ok()?;
+                        let p = a.flutter.first()?;
+                        Some(report::flutter::display_speed(a.variable, p.speed))
                     })
                     .collect(),
             }],
         };
-        let svg = plot::sweep_svg(&sp, 900, 600).map_err(plot_error)?;
-        plot::write_svg(path, &svg).map_err(plot_error)?;
+        files.push((path, plot::sweep_svg(&sp, 900, 600).map_err(plot_error)?));
+    }
+    for (path, text) in &files {
+        write_file(path, text.as_bytes())?;
     }
     if common.json {
         let rows: Vec<_> = values
             .iter()
-            .zip(&cases)
-            .zip(&analyses)
-            .map(|((v, c), a)| {
-                json!({
+            .zip(&runs)
+            .map(|(v, r)| match r {
+                Ok((c, a)) => json!({
                     "value": v,
                     "flutter": a.flutter.iter().map(|p| report::flutter::point_json(c, a, p)).collect::<Vec<_>>(),
                     "divergence": a.divergence.iter().map(|p| report::flutter::point_json(c, a, p)).collect::<Vec<_>>(),
                     "warnings": a.warnings,
-                })
+                }),
+                Err(e) => json!({
+                    "value": v,
+                    "error": e.to_string(),
+                    "flutter": null,
+                    "divergence": null,
+                    "warnings": [],
+                }),
             })
             .collect();
         let doc = json!({ "key": key, "method": method.name(), "sweep": rows });
-        outln!("{}", serde_json::to_string_pretty(&doc).unwrap_or_default());
-    } else {
-        outln!(
-            "{} — {} over {key}",
-            first.map_or("", |(c, _)| c.title.as_str()),
-            method.name()
-        );
-        for (v, a) in values.iter().zip(&analyses) {
-            outln!("{key} = {v}: {}", report::flutter::summary(a));
+        return emit(&format!(
+            "{}\n",
+            serde_json::to_string_pretty(&doc).unwrap_or_default()
+        ));
+    }
+    let mut out = format!("{} — {} over {key}\n", c0.title, method.name());
+    for (v, r) in values.iter().zip(&runs) {
+        match r {
+            Ok((_, a)) => out.push_str(&format!("{key} = {v}: {}\n", report::flutter::summary(a))),
+            Err(e) => out.push_str(&format!("{key} = {v}: failed: {e}\n")),
         }
     }
-    Ok(())
+    emit(&out)
+}
+
+/// The first error of a list in which every entry failed.
+fn first_error<T>(results: Vec<Result<T, Error>>) -> Error {
+    results
+        .into_iter()
+        .find_map(Result::err)
+        .unwrap_or_else(|| Error::Analysis(AnalysisError("the sweep has no values".into())))
 }
 
 /// The CSV column of the flutter boundary.
-fn boundary_column(a: &flutter::FlutterAnalysis) -> &'static str {
+fn boundary_column(a: &FlutterAnalysis) -> &'static str {
     match a.variable {
         case::SweepVariable::Airspeed => "flutter_airspeed_m_s",
         case::SweepVariable::RotorSpeed => "flutter_rotor_speed_rpm",
@@ -647,18 +830,9 @@ fn plot_error(e: plot::PlotError) -> Error {
     Error::Analysis(AnalysisError(e.to_string()))
 }
 
-fn write_file(path: &Path, text: &str) -> Result<(), Error> {
-    std::fs::write(path, text).map_err(|e| {
-        Error::Analysis(AnalysisError(format!(
-            "cannot write {} ({e})",
-            path.display()
-        )))
-    })
-}
-
 fn parse_range(s: &str) -> Result<Vec<f64>, String> {
     let parts: Vec<&str> = s.split(':').collect();
-    let bad = || format!("must be FROM:TO:POINTS with FROM < TO and POINTS ≥ 2, not {s}");
+    let bad = || format!("must be FROM:TO:POINTS with 0 ≤ FROM < TO and POINTS ≥ 2, not {s}");
     if parts.len() != 3 {
         return Err(bad());
     }
@@ -690,31 +864,29 @@ fn modes_json(modes: &[Mode]) -> serde_json::Value {
     })
 }
 
-fn print_modes(case: &Case, omega: f64, modes: &[Mode]) {
-    outln!("{}", case.title);
+/// The terminal table of `modes`.
+fn modes_table(case: &Case, omega: f64, modes: &[Mode]) -> String {
+    let mut out = format!("{}\n", case.title);
     if omega > 0.0 {
-        outln!(
-            "rotor speed {:.2} rpm ({:.3} rad/s)",
+        out.push_str(&format!(
+            "rotor speed {:.2} rpm ({:.3} rad/s)\n",
             rad_s_to_rpm(omega),
             omega
-        );
+        ));
     }
-    outln!(
-        "{:>5} {:>14} {:>12} {:>9} {:>12}",
-        "mode",
-        "ω (rad/s)",
-        "f (Hz)",
-        "kind",
-        "flap share"
-    );
+    out.push_str(&format!(
+        "{:>5} {:>14} {:>12} {:>9} {:>12}\n",
+        "mode", "ω (rad/s)", "f (Hz)", "kind", "flap share"
+    ));
     for m in modes {
-        outln!(
-            "{:>5} {:>14.3} {:>12.4} {:>9} {:>11.0}%",
+        out.push_str(&format!(
+            "{:>5} {:>14.3} {:>12.4} {:>9} {:>11.0}%\n",
             m.index,
             m.frequency,
             m.frequency_hz(),
             m.kind.name(),
             100.0 * m.flap_share
-        );
+        ));
     }
+    out
 }
