@@ -1128,3 +1128,41 @@ fn section(
         elastic_axis: a,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn keys_are_located_where_they_are_written() {
+        let text = "title = \"\"\"a\n[air]\ndensity = 1\n\"\"\"\nwhen = 1979-05-27\n\
+                    [structure]\nsection = { ei = -1, gj = 2 }\nroot.x = 3\n\
+                    [[structure.segment]]\nfrom = 0\n[[structure.segment]]\n\"from\" = 1\n\
+                    [air]\ndensity = 2\n";
+        for (key, line) in [
+            ("air.density", 14),
+            ("structure.section.ei", 7),
+            ("structure.root.x", 8),
+            ("structure.segment.2", 11),
+            ("structure.segment.2.from", 12),
+            ("when", 5),
+        ] {
+            assert_eq!(locate_line(text, key), Some(line), "{key}");
+        }
+        assert_eq!(locate_line(text, "structure.segment.3"), None);
+        assert_eq!(locate_line(text, "--states"), None);
+    }
+
+    #[test]
+    fn an_override_covers_its_keys() {
+        let o = |k: &str| Override {
+            key: k.into(),
+            value: toml::Value::Integer(1),
+        };
+        assert!(o("air.density").covers("air.density"));
+        assert!(o("air").covers("air.density"));
+        assert!(o("structure.segment.cg_offset").covers("structure.segment.3.cg_offset"));
+        assert!(!o("structure.segment.2.cg_offset").covers("structure.segment.3.cg_offset"));
+        assert!(!o("air.density").covers("analysis.states"));
+    }
+}

@@ -201,6 +201,7 @@ fn output_paths_are_checked_before_anything_is_written() {
 /// A write cut off (here by a file-size limit, as by a full disk) is an error
 /// with exit status 1, and the old file stays as it was.
 #[test]
+#[cfg(target_os = "linux")]
 fn a_write_cut_off_keeps_the_old_file() {
     let dir = scratch_dir("cut");
     let old = dir.join("old.csv");
@@ -228,6 +229,7 @@ fn a_write_cut_off_keeps_the_old_file() {
 }
 
 #[test]
+#[cfg(target_os = "linux")]
 fn stdout_to_a_full_device_is_an_error() {
     for args in [
         vec!["modes", s(&case("goland.toml"))],
