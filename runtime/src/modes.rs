@@ -6,7 +6,7 @@ use crate::structure::Structure;
 use faer::Mat;
 use serde::Serialize;
 
-/// What a mode mostly is, by the share of its kinetic energy in bending and in torsion.
+/// What a mode mostly is, by the share of its energy in bending and in torsion.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum ModeKind {
@@ -17,9 +17,7 @@ pub enum ModeKind {
 
 impl ModeKind {
     /// A mode is "flap" or "torsion" when that family dominates, carrying at
-    /// least this share of the strain energy q_hᵀK₁₁q_h + q_θᵀK₂₂q_θ (the flap–torsion
-    /// coupling sits in M, and in K only through the small centrifugal term, so
-    /// the strain-energy split is the clean one).
+    /// least this share of the energy (see [`ModeKind::of_shape`]).
     pub const PURE_SHARE: f64 = 0.6;
 
     pub fn name(self) -> &'static str {
@@ -30,20 +28,35 @@ impl ModeKind {
         }
     }
 
-    /// Classes a shape (q_h then q_θ) by its strain-energy split.
-    pub fn of_shape(stiffness: &Mat<f64>, nw: usize, shape: &[f64]) -> (ModeKind, f64) {
-        let part = |r: std::ops::Range<usize>| {
-            let mut e = 0.0;
-            for i in r.clone() {
-                for j in r.clone() {
-                    e += shape[i] * stiffness[(i, j)] * shape[j];
+    /// Classes a shape (q_h then q_θ) by its energy split; returns the kind
+    /// and the bending share.
+    ///
+    /// An elastic mode is split by strain energy, q_hᵀK₁₁q_h against
+    /// q_θᵀK₂₂q_θ: the flap–torsion coupling sits in M (eq. 3-23), and in K
+    /// only through the small centrifugal term (eq. 4-16), so the strain-energy
+    /// split is the clean one. A `rigid` mode — zero strain energy to round-off,
+    /// as the hinged blade's flap about its hinge at Ω = 0 — has nothing to
+    /// split (0/0), so it is split by kinetic energy, q_hᵀM₁₁q_h against
+    /// q_θᵀM₂₂q_θ, instead; both blocks of M are positive definite, so that
+    /// split is defined for every nonzero shape.
+    pub fn of_shape(s: &Structure, shape: &[f64], rigid: bool) -> (ModeKind, f64) {
+        let nw = s.basis.nw;
+        let split = |a: &Mat<f64>| {
+            let part = |r: std::ops::Range<usize>| {
+                let mut e = 0.0;
+                for i in r.clone() {
+                    for j in r.clone() {
+                        e += shape[i] * a[(i, j)] * shape[j];
+                    }
                 }
-            }
-            e.max(0.0)
+                e.max(0.0)
+            };
+            (part(0..nw), part(nw..shape.len()))
         };
-        let n = shape.len();
-        let (ef, et) = (part(0..nw), part(nw..n));
-        let share = if ef + et > 0.0 { ef / (ef + et) } else { 0.5 };
+        let (ef, et) = Some(split(&s.stiffness))
+            .filter(|(ef, et)| !rigid && ef + et > 0.0)
+            .unwrap_or_else(|| split(&s.mass));
+        let share = ef / (ef + et);
         let kind = if share >= Self::PURE_SHARE {
             ModeKind::Flap
         } else if share <= 1.0 - Self::PURE_SHARE {
@@ -63,7 +76,8 @@ pub struct Mode {
     /// ω, rad/s.
     pub frequency: f64,
     pub kind: ModeKind,
-    /// Share of strain energy in bending, 0..1.
+    /// Share of the strain energy in bending (of the kinetic energy, for a
+    /// rigid mode), 0..1.
     pub flap_share: f64,
     /// Generalized coordinates, M-normalised.
     pub shape: Vec<f64>,
@@ -76,33 +90,90 @@ impl Mode {
 }
 
 /// All natural modes of the structure, in ascending frequency.
+///
+/// The eigenvalues λ = ω² of the backward-stable solve carry absolute errors
+/// of about n·ε·λ_max, so a λ within that of zero is a rigid mode (zero
+/// strain energy, ω = 0) and only one below −n·ε·λ_max is a real negative
+/// stiffness.
 pub fn natural_modes(s: &Structure) -> Result<Vec<Mode>, AnalysisError> {
     let (values, vectors) = linalg::sym_generalized_eig(s.stiffness.as_ref(), s.mass.as_ref())
-        .map_err(|e| {
-            let hint = if matches!(s.basis.flap, kernels::Family::R1Monomial | kernels::Family::R2Monomial) {
-                " (monomial shape functions are too ill-conditioned for f64 beyond about 10 terms; expansion.basis = \"legendre\" spans the same space and is well conditioned)"
-            } else {
-                ""
-            };
-            AnalysisError(format!("the free-vibration eigenproblem failed: {e}{hint}"))
-        })?;
+        .map_err(|e| AnalysisError(format!("the free-vibration eigenproblem failed: {e}")))?;
     let n = values.len();
+    let round_off = n as f64 * f64::EPSILON * values.last().map_or(0.0, |v| v.abs());
     let mut modes = Vec::with_capacity(n);
-    for (i, lambda) in values.iter().enumerate() {
-        if *lambda < 0.0 {
+    for (i, &lambda) in values.iter().enumerate() {
+        if lambda < -round_off {
             return Err(AnalysisError(format!(
                 "the stiffness matrix is not positive definite (eigenvalue {lambda:.3e}); the structure is statically unstable"
             )));
         }
+        let rigid = lambda <= round_off;
         let shape: Vec<f64> = (0..n).map(|r| vectors[(r, i)]).collect();
-        let (kind, flap_share) = ModeKind::of_shape(&s.stiffness, s.basis.nw, &shape);
+        let (kind, flap_share) = ModeKind::of_shape(s, &shape, rigid);
         modes.push(Mode {
             index: i + 1,
-            frequency: lambda.sqrt(),
+            frequency: if rigid { 0.0 } else { lambda.sqrt() },
             kind,
             flap_share,
             shape,
         });
     }
     Ok(modes)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::case::{self, Override};
+    use crate::model::{rpm_to_rad_s, Model};
+    use std::path::Path;
+
+    fn modes_of(name: &str, sets: &[&str], rpm: f64) -> Vec<Mode> {
+        let overrides: Vec<Override> = sets.iter().map(|s| Override::parse(s).unwrap()).collect();
+        let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../cases")
+            .join(name);
+        let case = case::load(&path, &overrides).unwrap();
+        Model::new(&case).modes(rpm_to_rad_s(rpm)).unwrap()
+    }
+
+    /// Issue 8, finding 8: at rest the hinged blade's rigid flap mode has no
+    /// strain energy, and was labelled "coupled" with a flap share of 0.5
+    /// (0/0). It is the blade swinging about its hinge: pure flap by its
+    /// kinetic energy. The elastic modes keep the names the strain-energy
+    /// split gave them before.
+    #[test]
+    fn rigid_flap_mode_of_a_hinged_blade_at_rest_is_flap() {
+        for sets in [
+            &[][..],
+            &[
+                "expansion.basis=monomial",
+                "expansion.bending_terms=6",
+                "expansion.torsion_terms=6",
+            ][..],
+        ] {
+            let modes = modes_of("goland-rotating.toml", sets, 0.0);
+            let rigid = &modes[0];
+            assert_eq!(rigid.frequency, 0.0, "{sets:?}");
+            assert_eq!(rigid.kind, ModeKind::Flap, "{sets:?}");
+            assert!(
+                (rigid.flap_share - 1.0).abs() < 1e-12,
+                "{sets:?}: flap share {}",
+                rigid.flap_share
+            );
+            assert!(modes.iter().all(|m| m.flap_share.is_finite()));
+            assert!(modes[1..].iter().all(|m| m.frequency > 1.0));
+        }
+        let kinds: Vec<ModeKind> = modes_of("goland-rotating.toml", &[], 0.0)
+            .iter()
+            .skip(1)
+            .take(7)
+            .map(|m| m.kind)
+            .collect();
+        use ModeKind::*;
+        assert_eq!(
+            kinds,
+            [Torsion, Flap, Torsion, Torsion, Torsion, Torsion, Coupled]
+        );
+    }
 }
