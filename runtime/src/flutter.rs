@@ -220,7 +220,7 @@ pub fn analyse(
     if let Kind::Rotor { .. } = case.kind {
         return crate::rotor::analyse(case, method, states, peters_he, sweep);
     }
-    let model = Model::new(case);
+    let model = Model::new(case)?;
     let structure = model.structure(0.0);
     let start = StartModes::from_modes(&crate::modes::natural_modes(&structure)?, TRACKED_MODES);
     let b = reference_half_chord(case);

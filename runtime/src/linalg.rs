@@ -617,6 +617,62 @@ pub fn sym_generalized_eig_with(
     Ok((values, u))
 }
 
+/// The reciprocal 2-norm condition number 1/κ₂ = λ_min/λ_max of `D A D`,
+/// for a symmetric `A` (only its symmetric part is used), with
+/// `D = diag(A)^-½` rounded to powers of two.
+///
+/// `D` is the scaling [`sym_generalized_eig`] applies to M before its
+/// Cholesky factorisation, and close to the row and column equilibration of
+/// [`solve_real`]: it takes out the units of the coordinates (bending and
+/// torsion terms differ by metres), so what is left is the conditioning the
+/// factorisations actually meet — and by van der Sluis's theorem this
+/// scaling (before the rounding, which costs at most a factor 4) is within a
+/// factor n of the best diagonal one. For a symmetric
+/// positive definite matrix the extreme eigenvalues are its extreme singular
+/// values, so the ratio is exactly 1/κ₂; a matrix that is not positive
+/// definite (a diagonal entry ≤ 0, or λ_min ≤ 0) gives 0. Computed
+/// eigenvalues carry an absolute error of about n·ε·λ_max, so values below
+/// about 1e-15 only say "singular to working precision".
+pub fn symmetric_rcond(a: MatRef<'_, f64>) -> Result<f64, LinalgError> {
+    let n = square_finite(a)?;
+    if n == 0 {
+        return Ok(1.0);
+    }
+    if (0..n).any(|i| a[(i, i)] <= 0.0) {
+        return Ok(0.0);
+    }
+    let d: Vec<f64> = (0..n).map(|i| pow2_near(1.0 / a[(i, i)].sqrt())).collect();
+    let s = Mat::<f64>::from_fn(n, n, |i, j| {
+        (0.5 * a[(i, j)] + 0.5 * a[(j, i)]) * d[i] * d[j]
+    });
+    if !all_finite(s.as_ref()) {
+        return Err(LinalgError::NonFinite);
+    }
+    let mut values = faer::diag::Diag::<f64>::zeros(n);
+    let mut mem = MemBuffer::new(self_adjoint_evd_scratch::<f64>(
+        n,
+        ComputeEigenvectors::No,
+        Par::Seq,
+        Default::default(),
+    ));
+    self_adjoint_evd(
+        s.as_ref(),
+        values.as_mut(),
+        None,
+        Par::Seq,
+        MemStack::new(&mut mem),
+        Default::default(),
+    )
+    .map_err(|_| LinalgError::NoConvergence)?;
+    let (lo, hi) = (0..n).fold((f64::INFINITY, 0.0_f64), |(lo, hi), i| {
+        (lo.min(values[i]), hi.max(values[i]))
+    });
+    if !(lo.is_finite() && hi.is_finite()) {
+        return Err(LinalgError::NonFinite);
+    }
+    Ok(if lo > 0.0 { lo / hi } else { 0.0 })
+}
+
 /// A·B, single-threaded (callers run many solves in parallel).
 pub fn product(a: MatRef<'_, f64>, b: MatRef<'_, f64>) -> Mat<f64> {
     let mut c = Mat::<f64>::zeros(a.nrows(), b.ncols());
@@ -1377,6 +1433,33 @@ mod tests {
     #[test]
     fn clamped_monomial_bar_size_12() {
         check_monomial_bar(12, 1);
+    }
+
+    /// 1/κ₂ after the Jacobi scaling: units of the coordinates drop out
+    /// (up to the power-of-two rounding of D),
+    /// the 2 × 2 correlation matrix [1 c; c 1] has (1 − c)/(1 + c), and a
+    /// matrix that is not positive definite has 0.
+    #[test]
+    fn symmetric_rcond_is_unit_free_and_exact() {
+        let diagonal = |a: f64, b: f64| {
+            Mat::<f64>::from_fn(2, 2, move |i, j| if i == j { [a, b][i] } else { 0.0 })
+        };
+        let exact = diagonal(2f64.powi(-20), 2f64.powi(20));
+        assert_eq!(symmetric_rcond(exact.as_ref()), Ok(1.0));
+        // D is rounded to powers of two: each scaled diagonal entry lies in [1/2, 2].
+        let r = symmetric_rcond(diagonal(1e-6, 1e6).as_ref()).unwrap();
+        assert!(r >= 0.25, "{r}");
+        let c = 0.5;
+        let corr = Mat::<f64>::from_fn(2, 2, |i, j| if i == j { 4.0 } else { 4.0 * c });
+        let r = symmetric_rcond(corr.as_ref()).unwrap();
+        assert!((r - (1.0 - c) / (1.0 + c)).abs() < 1e-15, "{r}");
+        let indefinite = Mat::<f64>::from_fn(2, 2, |i, j| if i == j { 1.0 } else { 2.0 });
+        assert_eq!(symmetric_rcond(indefinite.as_ref()), Ok(0.0));
+        let zero_diagonal = Mat::<f64>::from_fn(2, 2, |i, j| if i == j { 0.0 } else { 1.0 });
+        assert_eq!(symmetric_rcond(zero_diagonal.as_ref()), Ok(0.0));
+        let (_, m) = monomial_bar(10, 1);
+        let m = Mat::<f64>::from_fn(10, 10, |i, j| m[i][j]);
+        assert!(symmetric_rcond(m.as_ref()).unwrap() < 1e-12);
     }
 
     #[test]

@@ -237,7 +237,7 @@ fn run(cli: Cli) -> Result<(), Error> {
         }
         Command::Modes { common, count, rpm } => {
             let case = load(&common)?;
-            let model = Model::new(&case);
+            let model = Model::new(&case)?;
             let omega = match rpm {
                 Some(r) if !(r.is_finite() && r >= 0.0) => {
                     return Err(usage(
@@ -321,7 +321,7 @@ fn run(cli: Cli) -> Result<(), Error> {
             csv,
         } => {
             let case = load(&common)?;
-            let model = Model::new(&case);
+            let model = Model::new(&case)?;
             if model.nominal_rotor_speed() == 0.0 {
                 return Err(usage(
                     &common.case,

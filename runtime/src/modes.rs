@@ -134,7 +134,7 @@ mod tests {
             .join("../cases")
             .join(name);
         let case = case::load(&path, &overrides).unwrap();
-        Model::new(&case).modes(rpm_to_rad_s(rpm)).unwrap()
+        Model::new(&case).unwrap().modes(rpm_to_rad_s(rpm)).unwrap()
     }
 
     /// Issue 8, finding 8: at rest the hinged blade's rigid flap mode has no

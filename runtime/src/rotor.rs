@@ -395,7 +395,7 @@ pub fn analyse(
     {
         return Err(bad("analysis.method", "loewy-k applies to hover only (section 4.2): sweep the rotor speed with analysis.forward_speed = 0".into()));
     }
-    let model = Model::new(case);
+    let model = Model::new(case)?;
     let params = linspace(from, to, sweep.points);
     let first = operating.at(params[0]).0;
     let start = start_modes(&model, first)?;
@@ -594,7 +594,7 @@ mod tests {
     #[test]
     fn loewy_with_infinite_wake_spacing_is_theodorsen() {
         let c = blade();
-        let model = Model::new(&c);
+        let model = Model::new(&c).unwrap();
         let q = SpanQuadrature::new(&c.span, &model.basis, 8);
         let operating = Operating {
             variable: SweepVariable::RotorSpeed,

@@ -43,7 +43,7 @@ mod tests {
             case.sweep.map(|s| s.variable),
             Some(SweepVariable::RotorSpeed)
         );
-        let model = Model::new(&case);
+        let model = Model::new(&case).expect("the rotor template is well conditioned");
         // At rest the hinged blade's rigid flap mode has zero frequency.
         for rpm in [0.0, 150.0, 300.0] {
             let modes = model

@@ -15,7 +15,7 @@ use std::path::Path;
 fn bench(c: &mut Criterion) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../cases/goland.toml");
     let case = case::load(&path, &[]).expect("the shipped case loads");
-    let model = Model::new(&case);
+    let model = Model::new(&case).expect("the shipped case is well conditioned");
     let structure = model.structure(0.0);
     let states = peters_2d::section_states(8).expect("8 states");
     let nt = model.basis.nt;

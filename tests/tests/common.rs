@@ -23,7 +23,7 @@ pub fn load(name: &str, sets: &[&str]) -> Case {
 
 /// Natural frequencies (rad/s) at a rotor speed in rpm.
 pub fn frequencies(case: &Case, rpm: f64) -> Vec<f64> {
-    let model = Model::new(case);
+    let model = Model::new(case).unwrap_or_else(|e| panic!("{e}"));
     model
         .modes(rpm_to_rad_s(rpm))
         .expect("free vibration")

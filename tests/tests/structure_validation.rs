@@ -143,7 +143,7 @@ fn nrel_nonrotating_against_finite_elements_and_table_5_8() {
         "nrel-5mw.toml",
         &["expansion.bending_terms=16", "expansion.torsion_terms=16"],
     );
-    let model = aeroflutter::model::Model::new(&case);
+    let model = aeroflutter::model::Model::new(&case).unwrap();
     let modes = model.modes(0.0).unwrap();
     let fe_flap = fe_bending(&case.span, 200);
     let fe_tors = fe_torsion(&case.span, 200);
