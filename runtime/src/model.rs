@@ -121,7 +121,7 @@ impl<'a> Model<'a> {
                     None,
                     None,
                     format!(
-                        "with {terms}, {found}: the section data make it singular to working precision (the polar inertia about the elastic axis must exceed mass_per_length × cg_offset², and ei and gj must be positive)"
+                        "with {terms}, {found}: the section data, not the basis, are at fault (the polar inertia about the elastic axis must exceed mass_per_length × cg_offset², and ei and gj must be positive)"
                     ),
                 ),
             });
