@@ -373,7 +373,7 @@ fn run(cli: &Cli) -> Result<(), Error> {
         Command::Modes { common, count, rpm } => {
             let count = positive_integer(&common.case, "--count", *count)?;
             let case = load(common)?;
-            let model = Model::new(&case);
+            let model = Model::new(&case)?;
             let omega = match *rpm {
                 Some(r) if !(r.is_finite() && r >= 0.0) => {
                     return Err(usage(
@@ -484,7 +484,7 @@ fn fan(
 ) -> Result<(), Error> {
     let count = positive_integer(&common.case, "--count", count)?;
     let case = load(common)?;
-    let model = Model::new(&case);
+    let model = Model::new(&case)?;
     if model.nominal_rotor_speed() == 0.0 {
         return Err(usage(
             &common.case,
