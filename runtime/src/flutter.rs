@@ -116,9 +116,31 @@ pub enum Verdict {
     UnstableAtStart { mode: usize, damping: f64 },
     /// No tracked mode crosses to instability in the sweep.
     Stable,
+    /// No crossing was found, but some sweep points could not be solved: the
+    /// sweep cannot back "no flutter".
+    Incomplete { failed: usize, points: usize },
     /// The damping stays within round-off everywhere (e.g. near vacuum): a
     /// neutral structure, whose sign flips of g are noise, not flutter.
     Neutral { damping_scale: f64 },
+}
+
+/// One warning for the sweep points whose solve failed: how many, the first
+/// and why.
+pub(crate) fn failure_summary(
+    failures: &[(f64, String)],
+    points: usize,
+    describe: &dyn Fn(f64) -> String,
+) -> Option<String> {
+    let (first, why) = failures.first()?;
+    Some(if failures.len() == 1 {
+        format!("no solution at {}: {why}", describe(*first))
+    } else {
+        format!(
+            "no solution at {} of {points} points (first at {}: {why})",
+            failures.len(),
+            describe(*first)
+        )
+    })
 }
 
 /// The flutter points inside [from, to], the verdict, and the warnings of a
@@ -129,11 +151,10 @@ pub(crate) fn conclude(
     to: f64,
     describe: &dyn Fn(f64) -> String,
 ) -> (Vec<FlutterPoint>, Verdict, Vec<String>) {
-    let mut warnings: Vec<String> = trace
-        .failures
-        .iter()
-        .map(|(p, why)| format!("no solution at {}: {why}", describe(*p)))
-        .collect();
+    let mut warnings: Vec<String> =
+        failure_summary(&trace.failures, trace.parameters.len(), describe)
+            .into_iter()
+            .collect();
     for g in &trace.gaps {
         let kind = trace.branches[g.mode - 1].kind.name();
         warnings.push(format!(
@@ -167,16 +188,21 @@ pub(crate) fn conclude(
         .cloned()
         .collect();
     let unstable = trace.unstable_at(from);
-    let verdict = if trace.is_neutral() {
+    let verdict = if let Some(&(mode, damping)) = unstable.first() {
+        Verdict::UnstableAtStart { mode, damping }
+    } else if !flutter.is_empty() {
+        Verdict::Flutter
+    } else if trace.is_neutral() {
         Verdict::Neutral {
             damping_scale: trace.damping_scale,
         }
-    } else if let Some(&(mode, damping)) = unstable.first() {
-        Verdict::UnstableAtStart { mode, damping }
-    } else if flutter.is_empty() {
-        Verdict::Stable
+    } else if !trace.failures.is_empty() {
+        Verdict::Incomplete {
+            failed: trace.failures.len(),
+            points: trace.parameters.len(),
+        }
     } else {
-        Verdict::Flutter
+        Verdict::Stable
     };
     (flutter, verdict, warnings)
 }
@@ -417,9 +443,8 @@ pub fn analyse(
     warnings.extend(found);
     let (divergence, failed) = divergence(&*static_stiffness, sweep.from, sweep.to, sweep.points);
     warnings.extend(
-        failed
-            .iter()
-            .map(|(u, why)| format!("divergence scan: no solution at {u:.2} m/s: {why}")),
+        failure_summary(&failed, sweep.points, &|u| format!("{u:.2} m/s"))
+            .map(|w| format!("divergence scan: {w}")),
     );
     Ok(FlutterAnalysis {
         method,

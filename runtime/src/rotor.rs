@@ -24,7 +24,7 @@ use crate::aero::{dynamic_inflow, peters_2d, strip, wagner};
 use crate::case::{Case, Kind, Sweep, SweepVariable};
 use crate::error::{AnalysisError, Error, InputError};
 use crate::flutter::{
-    conclude, divergence, linspace, reference_half_chord, FlutterAnalysis, Method,
+    conclude, divergence, failure_summary, linspace, reference_half_chord, FlutterAnalysis, Method,
     PETERS_2D_DEFAULT_STATES, TRACKED_MODES,
 };
 use crate::model::{rad_s_to_rpm, rpm_to_rad_s, Model};
@@ -517,12 +517,10 @@ pub fn analyse(
         }
     };
     let (divergence, failed) = divergence(&static_stiffness, from, to, sweep.points);
-    warnings.extend(failed.iter().map(|(p, why)| {
-        format!(
-            "divergence scan: no solution at {}: {why}",
-            describe(operating, *p)
-        )
-    }));
+    warnings.extend(
+        failure_summary(&failed, sweep.points, &|p| describe(operating, p))
+            .map(|w| format!("divergence scan: {w}")),
+    );
     Ok(FlutterAnalysis {
         method,
         variable: sweep.variable,

@@ -83,7 +83,11 @@ pub fn summary(a: &FlutterAnalysis) -> String {
             "Unstable already at {from:.2} {unit} (mode {mode}, g = {damping:.3}): the flutter boundary is below the sweep; lower sweep.from"
         ),
         (Verdict::Neutral { damping_scale }, _) => format!(
-            "No flutter between {from:.2} and {to:.2} {unit}: the damping stays within round-off (|g| ≤ {damping_scale:.1e}), the structure is neutral without aerodynamic damping"
+            "No flutter between {from:.2} and {to:.2} {unit}: the damping stays within round-off (|g| ≤ {damping_scale:.1e}{}), the structure is neutral without aerodynamic damping",
+            match a.trace.failures.len() {
+                0 => String::new(),
+                n => format!(" at the {} points solved", a.trace.parameters.len() - n),
+            }
         ),
         (Verdict::Flutter, Some(p)) => format!(
             "Flutter at {:.2} {unit}, {:.2} rad/s ({:.3} Hz), mode {} ({})",
@@ -92,6 +96,9 @@ pub fn summary(a: &FlutterAnalysis) -> String {
             p.frequency / (2.0 * PI),
             p.mode,
             p.kind.name()
+        ),
+        (Verdict::Incomplete { failed, points }, _) => format!(
+            "No flutter found between {from:.2} and {to:.2} {unit}, but {failed} of {points} sweep points could not be solved (see the warnings): the sweep cannot show there is none"
         ),
         _ => format!("No flutter between {from:.2} and {to:.2} {unit}"),
     }
@@ -102,6 +109,9 @@ fn verdict_json(a: &FlutterAnalysis) -> Value {
     match &a.verdict {
         Verdict::Flutter => json!({"kind": "flutter"}),
         Verdict::Stable => json!({"kind": "stable"}),
+        Verdict::Incomplete { failed, points } => {
+            json!({"kind": "incomplete", "failed_points": failed, "points": points})
+        }
         Verdict::Neutral { damping_scale } => {
             json!({"kind": "neutral", "damping_scale": damping_scale})
         }

@@ -136,10 +136,15 @@ pub struct Trace {
 }
 
 impl Trace {
-    /// Whether the damping never rises above round-off: a neutral structure
-    /// without aerodynamic damping (e.g. in near vacuum) has no flutter.
+    /// Whether the damping of every solved root stays within round-off: a
+    /// neutral structure without aerodynamic damping (e.g. in near vacuum)
+    /// has no flutter.
     pub fn is_neutral(&self) -> bool {
-        self.damping_scale <= self.noise
+        let solved = self
+            .branches
+            .iter()
+            .any(|b| b.roots.iter().any(Option::is_some));
+        solved && self.damping_scale <= self.noise
     }
 
     /// The modes unstable (g above round-off) at `speed`, with their damping:
