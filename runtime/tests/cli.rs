@@ -247,7 +247,7 @@ fn flutter_json_csv_and_plot() {
     // A row per sweep point and tracked mode (empty values where the mode
     // has no root): 41 points and those inserted where the modes moved fast.
     assert!(
-        rows.len() >= 41 * 6 && rows.len() % 6 == 0,
+        rows.len() >= 41 * 6 && rows.len().is_multiple_of(6),
         "{} rows",
         rows.len()
     );
