@@ -1,63 +1,15 @@
 //! The command line: its contract (DESIGN.md), outputs and errors.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
-fn exe() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_aeroflutter"))
-}
-
-fn case(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../cases")
-        .join(name)
-}
-
-fn run(args: &[&str]) -> Output {
-    exe().args(args).output().expect("the binary runs")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("aeroflutter-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
-}
-
-/// A copy of the Goland case with one line replaced.
-fn goland_with(name: &str, from: &str, to: &str) -> PathBuf {
-    let text = std::fs::read_to_string(case("goland.toml")).unwrap();
-    assert!(text.contains(from), "{from} not in goland.toml");
-    let path = scratch(name);
-    std::fs::write(&path, text.replacen(from, to, 1)).unwrap();
-    path
-}
-
-fn line_of(path: &Path, needle: &str) -> usize {
-    std::fs::read_to_string(path)
-        .unwrap()
-        .lines()
-        .position(|l| l.contains(needle))
-        .unwrap()
-        + 1
-}
+use common::{
+    assert_located, case, exits, line_of, read, run, s, scratch_dir, shipped_with, stderr, stdout,
+    write_case,
+};
 
 #[test]
 fn modes_json_gives_table_5_2() {
-    let o = run(&[
-        "modes",
-        case("goland.toml").to_str().unwrap(),
-        "--json",
-        "--count",
-        "5",
-    ]);
+    let o = run(&["modes", s(&case("goland.toml")), "--json", "--count", "5"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     let table = [48.16, 95.72, 243.77, 347.61, 444.19];
@@ -74,6 +26,7 @@ fn modes_json_gives_table_5_2() {
 
 #[test]
 fn bad_values_name_file_key_and_line() {
+    let dir = scratch_dir("cli-values");
     for (name, from, to, key, needle) in [
         (
             "neg-mass.toml",
@@ -118,40 +71,35 @@ fn bad_values_name_file_key_and_line() {
             "length =",
         ),
     ] {
-        let path = goland_with(name, from, to);
-        let o = run(&["modes", path.to_str().unwrap()]);
-        assert_eq!(o.status.code(), Some(2), "{name}: {}", stderr(&o));
-        let e = stderr(&o);
-        let line = line_of(&path, needle);
-        assert!(e.contains(path.to_str().unwrap()), "{name}: {e}");
-        assert!(e.contains(&format!("key `{key}`")), "{name}: {e}");
-        assert!(e.contains(&format!("line {line}")), "{name}: {e}");
-        assert_eq!(e.trim().lines().count(), 1, "one sentence: {e}");
-        assert!(!e.contains("panicked"));
+        let path = write_case(&dir, name, &shipped_with("goland.toml", from, to));
+        let o = run(&["modes", s(&path)]);
+        assert_located(&o, &path, key, line_of(&path, needle));
+        assert!(!stderr(&o).contains("panicked"));
     }
 }
 
 #[test]
 fn missing_key_and_broken_toml() {
-    let path = goland_with("missing.toml", "gj = 9.88e5", "");
-    let o = run(&["modes", path.to_str().unwrap()]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(
-        stderr(&o).contains("key `structure.section.gj`: is missing"),
-        "{}",
-        stderr(&o)
+    let dir = scratch_dir("cli-missing");
+    let path = write_case(
+        &dir,
+        "missing.toml",
+        &shipped_with("goland.toml", "gj = 9.88e5", ""),
     );
-    let path = goland_with("broken.toml", "[air]", "[air");
-    let o = run(&["modes", path.to_str().unwrap()]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(
-        stderr(&o).contains(&format!("line {}", line_of(&path, "[air"))),
-        "{}",
-        stderr(&o)
+    let e = exits(2, &["modes", s(&path)]);
+    assert!(e.contains("key `structure.section.gj`: is missing"), "{e}");
+    let path = write_case(
+        &dir,
+        "broken.toml",
+        &shipped_with("goland.toml", "[air]", "[air"),
     );
-    let o = run(&["modes", "/no/such/case.toml"]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("/no/such/case.toml: cannot read the case file"));
+    let e = exits(2, &["modes", s(&path)]);
+    assert!(
+        e.contains(&format!("line {}", line_of(&path, "[air"))),
+        "{e}"
+    );
+    let e = exits(2, &["modes", "/no/such/case.toml"]);
+    assert!(e.contains("/no/such/case.toml: cannot read the case file"));
 }
 
 #[test]
@@ -159,11 +107,9 @@ fn segments_out_of_order_and_stations_outside_the_blade() {
     let text = "title = \"t\"\n[structure]\nkind = \"wing\"\nlength = 2.0\n\
         [[structure.segment]]\nfrom = 0.0\nto = 1.2\nmass_per_length = 1.0\nchord = 1.0\ncg_offset = 0.0\npolar_inertia = 1.0\nei = 1.0\ngj = 1.0\nelastic_axis = 0.0\n\
         [[structure.segment]]\nfrom = 1.0\nto = 2.0\nmass_per_length = 1.0\nchord = 1.0\ncg_offset = 0.0\npolar_inertia = 1.0\nei = 1.0\ngj = 1.0\nelastic_axis = 0.0\n";
-    let path = scratch("overlap.toml");
-    std::fs::write(&path, text).unwrap();
-    let o = run(&["modes", path.to_str().unwrap()]);
-    assert_eq!(o.status.code(), Some(2));
-    let e = stderr(&o);
+    let dir = scratch_dir("cli-segments");
+    let path = write_case(&dir, "overlap.toml", text);
+    let e = exits(2, &["modes", s(&path)]);
     assert!(
         e.contains("key `structure.segment.2.from`")
             && e.contains("overlaps")
@@ -171,17 +117,12 @@ fn segments_out_of_order_and_stations_outside_the_blade() {
         "{e}"
     );
 
-    let rotor = std::fs::read_to_string(case("couch.toml"))
-        .unwrap()
-        .replacen("r = 9.4488", "r = 9.9", 1);
-    let path = scratch("station.toml");
-    std::fs::write(&path, rotor).unwrap();
-    let o = run(&["modes", path.to_str().unwrap()]);
-    assert_eq!(o.status.code(), Some(2));
+    let rotor = shipped_with("couch.toml", "r = 9.4488", "r = 9.9");
+    let path = write_case(&dir, "station.toml", &rotor);
+    let e = exits(2, &["modes", s(&path)]);
     assert!(
-        stderr(&o).contains("key `structure.station.22.r`: lies outside the blade"),
-        "{}",
-        stderr(&o)
+        e.contains("key `structure.station.22.r`: lies outside the blade"),
+        "{e}"
     );
 }
 
@@ -190,7 +131,7 @@ fn set_overrides_and_their_errors() {
     let c = case("goland.toml");
     let o = run(&[
         "modes",
-        c.to_str().unwrap(),
+        s(&c),
         "--json",
         "--set",
         "structure.section.gj=1.976e6",
@@ -199,35 +140,30 @@ fn set_overrides_and_their_errors() {
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     // Doubling GJ raises the first torsion frequency by about √2.
     assert!(v["modes"][1]["frequency_rad_s"].as_f64().unwrap() > 130.0);
-    let o = run(&["modes", c.to_str().unwrap(), "--set", "air.density"]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("KEY=VALUE"));
-    let o = run(&["modes", c.to_str().unwrap(), "--set", "air.densty=1.2"]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(
-        stderr(&o).contains("key `air.densty`: is not a case key"),
-        "{}",
-        stderr(&o)
-    );
+    let e = exits(2, &["modes", s(&c), "--set", "air.density"]);
+    assert!(e.contains("KEY=VALUE"));
+    let e = exits(2, &["modes", s(&c), "--set", "air.densty=1.2"]);
+    assert!(e.contains("key `air.densty`: is not a case key"), "{e}");
 }
 
 #[test]
 fn flutter_json_csv_and_plot() {
     let c = case("goland.toml");
-    let csv = scratch("goland.csv");
-    let svg = scratch("goland-vg.svg");
+    let dir = scratch_dir("cli-flutter");
+    let csv = dir.join("goland.csv");
+    let svg = dir.join("goland-vg.svg");
     let o = run(&[
         "flutter",
-        c.to_str().unwrap(),
+        s(&c),
         "--method",
         "theodorsen-pk",
         "--json",
         "--set",
         "sweep.points=41",
         "--csv",
-        csv.to_str().unwrap(),
+        s(&csv),
         "--plot",
-        svg.to_str().unwrap(),
+        s(&svg),
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
@@ -237,7 +173,7 @@ fn flutter_json_csv_and_plot() {
         assert!(!f[key].is_null(), "flutter point lacks {key}: {f}");
     }
     assert!(v["divergence"].is_array());
-    let text = std::fs::read_to_string(&csv).unwrap();
+    let text = read(&csv);
     let mut lines = text.lines();
     assert_eq!(
         lines.next().unwrap(),
@@ -252,7 +188,7 @@ fn flutter_json_csv_and_plot() {
         rows.len()
     );
     assert!(rows.iter().all(|r| r.split(',').count() == 8));
-    let plot = std::fs::read_to_string(&svg).unwrap();
+    let plot = read(&svg);
     assert!(plot.starts_with("<svg") || plot.contains("<svg"));
     for needle in [
         "Airspeed U (m/s)",
@@ -269,7 +205,7 @@ fn flutter_json_csv_and_plot() {
 #[test]
 fn terminal_summary_and_no_flutter() {
     let c = case("goland.toml");
-    let o = run(&["flutter", c.to_str().unwrap(), "--set", "sweep.points=41"]);
+    let o = run(&["flutter", s(&c), "--set", "sweep.points=41"]);
     assert!(o.status.success());
     assert!(
         stdout(&o).contains("Flutter at 146.79 m/s, 69.70 rad/s (11.093 Hz), mode 2 (torsion)"),
@@ -278,7 +214,7 @@ fn terminal_summary_and_no_flutter() {
     );
     let o = run(&[
         "flutter",
-        c.to_str().unwrap(),
+        s(&c),
         "--set",
         "sweep.to=120",
         "--set",
@@ -305,7 +241,7 @@ fn a_sweep_from_zero_airspeed_runs() {
     ] {
         let o = run(&[
             "flutter",
-            c.to_str().unwrap(),
+            s(&c),
             "--method",
             m,
             "--set",
@@ -321,14 +257,7 @@ fn a_sweep_from_zero_airspeed_runs() {
 #[test]
 fn unknown_method_and_state_counts_list_the_valid_ones() {
     let c = case("goland.toml");
-    let o = run(&[
-        "flutter",
-        c.to_str().unwrap(),
-        "--method",
-        "doublet-lattice",
-    ]);
-    assert_eq!(o.status.code(), Some(2));
-    let e = stderr(&o);
+    let e = exits(2, &["flutter", s(&c), "--method", "doublet-lattice"]);
     for m in [
         "theodorsen-k",
         "theodorsen-pk",
@@ -339,15 +268,9 @@ fn unknown_method_and_state_counts_list_the_valid_ones() {
     ] {
         assert!(e.contains(m), "{e}");
     }
-    let o = run(&[
-        "flutter",
-        c.to_str().unwrap(),
-        "--method",
-        "peters-he-p",
-        "--states",
-        "7",
-    ]);
-    assert_eq!(o.status.code(), Some(2));
-    let e = stderr(&o);
+    let e = exits(
+        2,
+        &["flutter", s(&c), "--method", "peters-he-p", "--states", "7"],
+    );
     assert!(e.contains("1, 3, 6, 10, 15, 21, 28"), "{e}");
 }

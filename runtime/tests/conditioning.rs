@@ -1,24 +1,12 @@
 //! Ill-conditioned shape-function bases are refused before any solve
 //! (issue 8, finding 4), and what is accepted is accurate.
 
+mod common;
+
 use aeroflutter::case::{self, Case, Override};
 use aeroflutter::flutter::TRACKED_MODES;
 use aeroflutter::model::Model;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn case(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../cases")
-        .join(name)
-}
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_aeroflutter"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
+use common::{case, run, s, stderr};
 
 /// Goland at sea level in the monomial basis with 11 + 11 terms used to give
 /// about 39 false flutter points under wagner-p, exit 0. Now every command
@@ -27,7 +15,7 @@ fn run(args: &[&str]) -> Output {
 #[test]
 fn goland_monomial_11_terms_is_refused_by_every_command() {
     let goland = case("goland.toml");
-    let goland = goland.to_str().unwrap();
+    let goland = s(&goland);
     let sets = [
         "--set",
         "expansion.basis=monomial",
@@ -51,7 +39,7 @@ fn goland_monomial_11_terms_is_refused_by_every_command() {
     for command in commands {
         let args: Vec<&str> = command.iter().chain(&sets).copied().collect();
         let o = run(&args);
-        let err = String::from_utf8_lossy(&o.stderr);
+        let err = stderr(&o);
         assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
         for needle in [
             "expansion.basis",
@@ -74,7 +62,7 @@ fn goland_monomial_11_terms_is_refused_by_every_command() {
 fn fan_of_an_ill_conditioned_rotor_is_refused() {
     let o = run(&[
         "fan",
-        case("goland-rotating.toml").to_str().unwrap(),
+        s(&case("goland-rotating.toml")),
         "--rpm",
         "0:300:4",
         "--set",
@@ -84,7 +72,7 @@ fn fan_of_an_ill_conditioned_rotor_is_refused() {
         "--set",
         "expansion.torsion_terms=12",
     ]);
-    let err = String::from_utf8_lossy(&o.stderr);
+    let err = stderr(&o);
     assert_eq!(o.status.code(), Some(2), "{err}");
     assert!(
         err.contains("expansion.basis") && err.contains("legendre"),
