@@ -35,6 +35,7 @@ use crate::solver::modified_k::ModifiedK;
 use crate::solver::p_method::{PMethod, StateSpace, StateSpaceAero};
 use crate::solver::pk_method::PkMethod;
 use crate::solver::{trace, Root, RootSolver, StartModes, Trace};
+use crate::tracking::Candidate;
 use faer::{c64, Mat};
 use std::f64::consts::{FRAC_PI_2, PI};
 
@@ -170,6 +171,30 @@ struct HarmonicRotor<'a> {
     pk: bool,
 }
 
+impl HarmonicRotor<'_> {
+    /// `f` applied to the solver with M, K assembled at the point's Ω.
+    fn at<T>(&self, parameter: f64, f: impl FnOnce(&dyn RootSolver) -> T) -> T {
+        let (rotor_speed, _) = self.aero.operating.at(parameter);
+        let s = self.model.structure(rotor_speed);
+        if self.pk {
+            f(&PkMethod {
+                mass: &s.mass,
+                stiffness: &s.stiffness,
+                aero: self.aero,
+                reference_half_chord: 1.0,
+                start: self.start,
+            })
+        } else {
+            f(&ModifiedK {
+                mass: &s.mass,
+                stiffness: &s.stiffness,
+                aero: self.aero,
+                start: self.start,
+            })
+        }
+    }
+}
+
 impl RootSolver for HarmonicRotor<'_> {
     fn needs_hint(&self) -> bool {
         true
@@ -180,26 +205,16 @@ impl RootSolver for HarmonicRotor<'_> {
         parameter: f64,
         hint: Option<&[Option<Root>]>,
     ) -> Result<Vec<Root>, AnalysisError> {
-        let (rotor_speed, _) = self.aero.operating.at(parameter);
-        let s = self.model.structure(rotor_speed);
-        if self.pk {
-            PkMethod {
-                mass: &s.mass,
-                stiffness: &s.stiffness,
-                aero: self.aero,
-                reference_half_chord: 1.0,
-                start: self.start,
-            }
-            .roots(parameter, hint)
-        } else {
-            ModifiedK {
-                mass: &s.mass,
-                stiffness: &s.stiffness,
-                aero: self.aero,
-                start: self.start,
-            }
-            .roots(parameter, hint)
-        }
+        self.at(parameter, |s| s.roots(parameter, hint))
+    }
+
+    fn root_of(
+        &self,
+        parameter: f64,
+        target: &Candidate,
+        hint: Option<&[Option<Root>]>,
+    ) -> Result<Option<Root>, AnalysisError> {
+        self.at(parameter, |s| s.root_of(parameter, target, hint))
     }
 }
 
@@ -209,6 +224,16 @@ struct Reduced<'a> {
     operating: Operating,
     half_chord: f64,
     radius: f64,
+}
+
+impl Reduced<'_> {
+    /// The root's speed is the sweep parameter; k at 0.75 R.
+    fn reduce(&self, parameter: f64, r: &mut Root) {
+        let (rotor_speed, forward) = self.operating.at(parameter);
+        let u = 0.75 * rotor_speed * self.radius + forward;
+        r.speed = parameter;
+        r.reduced_frequency = (u > 0.0).then(|| self.half_chord * r.frequency / u);
+    }
 }
 
 impl RootSolver for Reduced<'_> {
@@ -221,14 +246,22 @@ impl RootSolver for Reduced<'_> {
         parameter: f64,
         hint: Option<&[Option<Root>]>,
     ) -> Result<Vec<Root>, AnalysisError> {
-        let (rotor_speed, forward) = self.operating.at(parameter);
-        let u = 0.75 * rotor_speed * self.radius + forward;
         let mut roots = self.inner.roots(parameter, hint)?;
-        for r in &mut roots {
-            r.speed = parameter;
-            r.reduced_frequency = (u > 0.0).then(|| self.half_chord * r.frequency / u);
-        }
+        roots.iter_mut().for_each(|r| self.reduce(parameter, r));
         Ok(roots)
+    }
+
+    fn root_of(
+        &self,
+        parameter: f64,
+        target: &Candidate,
+        hint: Option<&[Option<Root>]>,
+    ) -> Result<Option<Root>, AnalysisError> {
+        let mut root = self.inner.root_of(parameter, target, hint)?;
+        if let Some(r) = &mut root {
+            self.reduce(parameter, r);
+        }
+        Ok(root)
     }
 }
 

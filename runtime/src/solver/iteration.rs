@@ -47,30 +47,63 @@ pub fn iterate(
     settings: Iteration,
 ) -> Result<Vec<Root>, AnalysisError> {
     let modes = start.shapes.len();
-    let mut roots = Vec::with_capacity(modes);
+    // Converged roots, each with its frequency rank.
+    let mut roots: Vec<(Root, usize)> = Vec::with_capacity(modes);
     let mut newly_lost = false;
     for j in 0..modes {
-        match continue_mode(problem, parameter, start.target(j, hint), settings)? {
+        // A mode lost at the previous point (overdamped, say) gets a short
+        // retry from its natural mode.
+        let was_lost = hint.is_some_and(|h| h.get(j).is_some_and(Option::is_none));
+        let budget = if was_lost {
+            Iteration {
+                max_iterations: settings.max_iterations / 4,
+                ..settings
+            }
+        } else {
+            settings
+        };
+        match continue_mode(problem, parameter, start.target(j, hint), budget)? {
             Some(r) => roots.push(r),
-            // A mode already lost at the previous point (overdamped, say) is
-            // only retried from its natural mode; one lost here may have been
-            // taken by a neighbour, which the ranks sort out.
-            None => newly_lost |= hint.is_none_or(|h| h.get(j).is_some_and(Option::is_some)),
+            // One lost here may have been taken by a neighbour, which the
+            // ranks sort out.
+            None => newly_lost |= !was_lost,
         }
     }
-    if newly_lost || !distinct(&roots, settings.tolerance) {
-        by_rank(problem, parameter, start, hint, settings)
-    } else {
-        Ok(roots)
+    let all = roots.len();
+    let mut kept: Vec<(Root, usize)> = Vec::with_capacity(all);
+    for (r, rank) in roots {
+        if kept
+            .iter()
+            .all(|(k, _)| !same_root(k, &r, settings.tolerance))
+        {
+            kept.push((r, rank));
+        }
     }
-}
-
-/// Whether no two roots are the same root.
-fn distinct(roots: &[Root], tolerance: f64) -> bool {
-    roots
-        .iter()
-        .enumerate()
-        .all(|(i, a)| roots[..i].iter().all(|b| !same_root(a, b, tolerance)))
+    if !newly_lost && kept.len() == all {
+        return Ok(kept.into_iter().map(|(r, _)| r).collect());
+    }
+    // Two modes met on one root, or one was lost: solve the ranks that no
+    // distinct root holds.
+    let mut guesses: Vec<f64> = (0..modes)
+        .map(|j| start.target(j, hint).frequency)
+        .filter(|w| w.is_finite() && *w > 0.0)
+        .collect();
+    guesses.sort_by(f64::total_cmp);
+    let held: Vec<usize> = kept.iter().map(|(_, rank)| *rank).collect();
+    let mut out: Vec<Root> = kept.into_iter().map(|(r, _)| r).collect();
+    for r in by_rank(
+        problem,
+        parameter,
+        &guesses,
+        modes + EXTRA_RANKS,
+        &held,
+        settings,
+    )? {
+        if out.iter().all(|o| !same_root(o, &r, settings.tolerance)) {
+            out.push(r);
+        }
+    }
+    Ok(out)
 }
 
 /// Whether two converged roots are one root: equal to well within what the
@@ -82,16 +115,27 @@ fn same_root(a: &Root, b: &Root, tolerance: f64) -> bool {
         && (a.damping - b.damping).abs() <= close * a.damping.abs().max(1.0)
 }
 
+/// The root that continues `target` alone, iterated to ω_root(ω) = ω.
+pub fn iterate_one(
+    problem: &dyn FrequencyDependent,
+    parameter: f64,
+    target: &Candidate,
+    settings: Iteration,
+) -> Result<Option<Root>, AnalysisError> {
+    Ok(continue_mode(problem, parameter, target.clone(), settings)?.map(|(r, _)| r))
+}
+
 /// One mode iterated from `target`: each iterate is the root that continues
 /// the previous one; secant steps on ω_root(ω) − ω = 0, falling back to the
 /// plain update ω ← ω_root(ω) where the secant leaves the neighbourhood of
-/// the iterates. `None` if the root is lost or does not settle.
+/// the iterates. `None` if the root is lost or does not settle; else the
+/// root and its frequency rank (as [`ranked`] counts).
 fn continue_mode(
     problem: &dyn FrequencyDependent,
     parameter: f64,
     mut target: Candidate,
     settings: Iteration,
-) -> Result<Option<Root>, AnalysisError> {
+) -> Result<Option<(Root, usize)>, AnalysisError> {
     let mut omega = target.frequency.max(1e-6);
     let mut previous: Option<(f64, f64)> = None;
     for _ in 0..settings.max_iterations {
@@ -101,40 +145,46 @@ fn continue_mode(
         };
         let residual = r.frequency - omega;
         if residual.abs() <= settings.tolerance * omega.max(1.0) {
-            return Ok(Some(r));
+            let rank = rank_of(&roots, r.frequency);
+            return Ok(Some((r, rank)));
         }
-        let plain = r.frequency;
-        let next = match previous {
-            Some((w0, f0)) if residual != f0 => omega - residual * (omega - w0) / (residual - f0),
-            _ => plain,
-        };
+        let next = secant_step(omega, residual, previous);
         previous = Some((omega, residual));
-        omega = if next.is_finite() && next > 0.0 && (next - plain).abs() <= 0.5 * plain {
-            next
-        } else {
-            plain
-        };
+        omega = next;
         target = r.candidate();
     }
     Ok(None)
 }
 
-/// The point solved root by root in frequency rank (ranks 0 .. modes + 2).
+/// The next ω from the residual f = ω_root(ω) − ω: a secant step through the
+/// previous iterate, or the plain update ω + f (= ω_root) where the secant
+/// leaves the neighbourhood of the iterates.
+fn secant_step(omega: f64, f: f64, previous: Option<(f64, f64)>) -> f64 {
+    let plain = omega + f;
+    let next = match previous {
+        Some((w0, f0)) if f != f0 => omega - f * (omega - w0) / (f - f0),
+        _ => plain,
+    };
+    if next.is_finite() && next > 0.0 && (next - plain).abs() <= 0.5 * plain {
+        next
+    } else {
+        plain
+    }
+}
+
+/// The point solved root by root in frequency rank, ranks 0 .. `ranks`
+/// except those `held` already, each starting from the rank's frequency in
+/// `guesses` (ascending).
 fn by_rank(
     problem: &dyn FrequencyDependent,
     parameter: f64,
-    start: &StartModes,
-    hint: Option<&[Option<Root>]>,
+    guesses: &[f64],
+    ranks: usize,
+    held: &[usize],
     settings: Iteration,
 ) -> Result<Vec<Root>, AnalysisError> {
-    let modes = start.shapes.len();
-    let mut guesses: Vec<f64> = (0..modes)
-        .map(|j| start.target(j, hint).frequency)
-        .filter(|w| w.is_finite() && *w > 0.0)
-        .collect();
-    guesses.sort_by(f64::total_cmp);
-    let mut out: Vec<Root> = Vec::with_capacity(modes + EXTRA_RANKS);
-    for rank in 0..modes + EXTRA_RANKS {
+    let mut out: Vec<Root> = Vec::with_capacity(ranks);
+    for rank in (0..ranks).filter(|r| !held.contains(r)) {
         let guess = match guesses.get(rank) {
             Some(&w) => w,
             None => {
@@ -202,6 +252,20 @@ fn ranked(
     Ok(Some(Some(roots.swap_remove(rank))))
 }
 
+/// The rank [`ranked`] gives a root of frequency ω among `roots`.
+fn rank_of(roots: &[Root], omega: f64) -> usize {
+    let overdamped = roots
+        .iter()
+        .filter(|r| r.frequency == 0.0)
+        .count()
+        .div_ceil(2);
+    overdamped
+        + roots
+            .iter()
+            .filter(|r| r.frequency > 0.0 && r.frequency < omega)
+            .count()
+}
+
 /// A sample of f(ω) = ω_r(ω) − ω with its root (None where overdamped).
 type Sample = (f64, f64, Option<Root>);
 
@@ -249,17 +313,9 @@ fn solve_rank(
         if below.is_some() && above.is_some() || plain <= 0.0 {
             break;
         }
-        let next = match previous {
-            Some((w0, f0)) if f != f0 => w - f * (w - w0) / (f - f0),
-            _ => plain,
-        };
+        let next = secant_step(w, f, previous);
         previous = Some((w, f));
-        let w = if next.is_finite() && next > 0.0 && (next - plain).abs() <= 0.5 * plain {
-            next
-        } else {
-            plain
-        };
-        match eval(w)? {
+        match eval(next)? {
             Some(s) => now = s,
             None => return Ok(Rank::Unconverged),
         }

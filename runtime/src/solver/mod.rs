@@ -16,7 +16,7 @@ pub mod pk_method;
 
 use crate::error::AnalysisError;
 use crate::modes::ModeKind;
-use crate::tracking::{assign, match_roots, Candidate};
+use crate::tracking::{assign, match_roots, Candidate, MAX_COST};
 use faer::c64;
 
 /// One root of the flutter problem.
@@ -60,6 +60,16 @@ pub trait RootSolver: Sync {
     /// Whether `roots` needs the hint (then the sweep runs in order).
     fn needs_hint(&self) -> bool {
         false
+    }
+    /// The root at P that continues `target` alone (refinement follows one
+    /// mode); solvers that iterate per mode iterate only this one.
+    fn root_of(
+        &self,
+        parameter: f64,
+        target: &Candidate,
+        hint: Option<&[Option<Root>]>,
+    ) -> Result<Option<Root>, AnalysisError> {
+        Ok(continuation(target, &self.roots(parameter, hint)?))
     }
 }
 
@@ -227,13 +237,13 @@ pub const REFINE_TOL: f64 = 1e-7;
 /// step too coarse to trust: the interval is halved.
 pub const POOR_MATCH: f64 = 0.3;
 
-/// Halvings allowed per sweep interval where a mode moves too far (a step of
-/// 1/4096 of the original); a discontinuity that remains at that step is the
-/// problem's (e.g. a partner of a pair turning overdamped), not the grid's.
+/// Halvings allowed per sweep interval where a mode moves too far or is lost
+/// (a step of 1/4096 of the original).
 pub const MAX_HALVINGS: u32 = 12;
 
-/// Halvings allowed where a mode is lost.
-pub const LOST_HALVINGS: u32 = 4;
+/// A retried step whose worst continuation cost is not below this fraction
+/// of the last try's has a discontinuity that halving does not resolve.
+const SHRINK: f64 = 0.75;
 
 /// Round-off floor of the damping g: a neutral structure's |g| from the eigen
 /// solvers stays below about 1e-12; sign changes within this are not flutter.
@@ -293,9 +303,10 @@ pub fn trace(solver: &dyn RootSolver, parameters: &[f64], start: &StartModes) ->
                 .collect()
         };
         for (i, &p) in chunk.iter().enumerate() {
-            // Points still to solve before `p`, nearest last; each has a depth.
-            let mut pending = vec![(p, 0u32)];
-            while let Some(&(q, depth)) = pending.last() {
+            // Points still to solve before `p`, nearest last, with their
+            // depth of halving and the worst continuation cost at the last try.
+            let mut pending = vec![(p, 0u32, f64::INFINITY)];
+            while let Some(&(q, depth, before)) = pending.last() {
                 let result = match (q == p, ready[i].take()) {
                     (true, Some(r)) => r,
                     _ => solve(q, &last),
@@ -315,37 +326,33 @@ pub fn trace(solver: &dyn RootSolver, parameters: &[f64], start: &StartModes) ->
                 let refs: Vec<&Candidate> = previous.iter().collect();
                 let first = !present.iter().any(|&p| p);
                 let assignment = assign(&refs, &candidates, !first);
-                // Modes that had a root at the previous point and are lost
-                // now, or continued only by a poor match.
-                let lost = assignment
+                // The worst continuation of the modes that had a root at the
+                // previous point (a lost one costs MAX_COST).
+                let worst = assignment
                     .iter()
                     .zip(&last)
-                    .any(|(a, l)| l.is_some() && a.is_none());
-                let strained = assignment
-                    .iter()
-                    .any(|a| a.is_some_and(|(_, cost)| cost > POOR_MATCH));
+                    .filter(|(_, l)| l.is_some())
+                    .map(|(a, _)| a.map_or(MAX_COST, |(_, cost)| cost))
+                    .fold(0.0, f64::max);
                 let left = solved.last().copied();
-                // A lost mode may have turned overdamped (a real pair): few
-                // halvings tell a coarse step from that.
-                let limit = if strained {
-                    MAX_HALVINGS
-                } else {
-                    LOST_HALVINGS
-                };
-                if let (false, true, Some(l)) = (first, lost || strained, left) {
-                    if depth < limit && inserted < budget {
+                // Halving a coarse step shrinks the jump; a jump that does not
+                // shrink is the problem's (a mode turning overdamped, a k-type
+                // iteration with two solutions), not the grid's.
+                let shrinking = worst < SHRINK * before;
+                if let (false, true, Some(l)) = (first, worst > POOR_MATCH && shrinking, left) {
+                    if depth < MAX_HALVINGS && inserted < budget {
                         inserted += 1;
                         if q == p {
                             ready[i] = Some(Ok(roots));
                         }
                         // `q` is tried again once the midpoint is in, one level deeper.
                         if let Some(top) = pending.last_mut() {
-                            top.1 = depth + 1;
+                            *top = (q, depth + 1, worst);
                         }
-                        pending.push((0.5 * (l + q), depth + 1));
+                        pending.push((0.5 * (l + q), depth + 1, f64::INFINITY));
                         continue;
                     }
-                    if strained && inserted >= budget {
+                    if inserted >= budget {
                         unresolved.push((l, q));
                     }
                 }
@@ -476,11 +483,7 @@ fn refine(
             h[mode] = Some(nearer.clone());
         }
         used += 1;
-        let roots = match solver.roots(p, Some(&h)) {
-            Ok(r) => r,
-            Err(_) => break,
-        };
-        let Some(r) = continuation(&nearer.candidate(), &roots) else {
+        let Ok(Some(r)) = solver.root_of(p, &nearer.candidate(), Some(&h)) else {
             break;
         };
         let g = r.damping;

@@ -15,11 +15,12 @@
 //! A mode whose iteration does not settle is left out of that point, and
 //! tracking reports the gap.
 
-use super::iteration::{iterate, FrequencyDependent, Iteration};
+use super::iteration::{iterate, iterate_one, FrequencyDependent, Iteration};
 use super::k_method::HarmonicAero;
 use super::{Root, RootSolver, StartModes};
 use crate::error::AnalysisError;
 use crate::linalg;
+use crate::tracking::Candidate;
 use faer::{c64, Mat};
 
 /// Convergence of each mode's frequency: relative change 1e-8, 40 solves.
@@ -91,5 +92,14 @@ impl RootSolver for ModifiedK<'_> {
         hint: Option<&[Option<Root>]>,
     ) -> Result<Vec<Root>, AnalysisError> {
         iterate(self, parameter, self.start, hint, SETTINGS)
+    }
+
+    fn root_of(
+        &self,
+        parameter: f64,
+        target: &Candidate,
+        _hint: Option<&[Option<Root>]>,
+    ) -> Result<Option<Root>, AnalysisError> {
+        iterate_one(self, parameter, target, SETTINGS)
     }
 }

@@ -6,10 +6,11 @@
 //! aerodynamic damping below the flutter speed:
 //!   M q̈ − (F_I/ω) q̇ + (K − F_R) q = 0.
 
-use super::iteration::{iterate, FrequencyDependent, Iteration};
+use super::iteration::{iterate, iterate_one, FrequencyDependent, Iteration};
 use super::k_method::HarmonicAero;
 use super::{Root, RootSolver};
 use crate::error::AnalysisError;
+use crate::tracking::Candidate;
 use faer::{c64, Mat};
 
 pub struct PkMethod<'a> {
@@ -61,6 +62,15 @@ impl RootSolver for PkMethod<'_> {
     /// tracking reports the gap.
     fn roots(&self, speed: f64, hint: Option<&[Option<Root>]>) -> Result<Vec<Root>, AnalysisError> {
         iterate(self, speed, self.start, hint, SETTINGS)
+    }
+
+    fn root_of(
+        &self,
+        speed: f64,
+        target: &Candidate,
+        _hint: Option<&[Option<Root>]>,
+    ) -> Result<Option<Root>, AnalysisError> {
+        iterate_one(self, speed, target, SETTINGS)
     }
 }
 
