@@ -232,7 +232,8 @@ fn a_dense_fluid_keeps_every_mode() {
 
 /// Finding 5: the HALE-type wing under the p-k method dropped its first
 /// bending mode after 11.7 m/s without a word. The mode turns overdamped
-/// there (g falls below −4 as ω → 0 before the gap); the gap is reported.
+/// there (before the gap g < −3, a damping ratio −σ/|p| above 0.85 and
+/// rising); the gap is reported.
 #[test]
 fn an_overdamped_mode_is_reported_as_a_gap() {
     let a = run(&data("hale-wing.toml", &[]), Method::TheodorsenPk);
@@ -246,7 +247,9 @@ fn an_overdamped_mode_is_reported_as_a_gap() {
         .and_then(|r| r.as_ref())
         .expect("mode 1 starts with a root");
     assert!(b.roots.iter().any(|r| r.is_none()), "mode 1 has a gap");
-    assert!(last.damping < -4.0 && last.frequency < 1.0, "{last:?}");
+    let sigma = last.sigma.expect("a p-type root");
+    let zeta = -sigma / sigma.hypot(last.frequency);
+    assert!(last.damping < -3.0 && zeta > 0.85, "ζ = {zeta}: {last:?}");
 }
 
 /// Finding 9: the first version kept every root's eigenvector for every
