@@ -321,3 +321,29 @@ proptest! {
         }
     }
 }
+
+/// Finding 7: one failed solve in the divergence scan ended the whole run
+/// with exit 1 (`air.density = 1e150`). The failed points are skipped and
+/// warned; with every flutter point unsolvable too (wagner-p) the verdict
+/// says the sweep cannot back "no flutter".
+#[test]
+fn failed_solves_are_reported_and_the_run_goes_on() {
+    let c = load("goland.toml", &["air.density=1e150"]);
+    for m in [Method::TheodorsenK, Method::WagnerP] {
+        let a = run(&c, m);
+        assert!(
+            a.warnings
+                .iter()
+                .any(|w| w.starts_with("divergence scan: no solution")),
+            "{}: {:?}",
+            m.name(),
+            a.warnings
+        );
+    }
+    let a = run(&c, Method::WagnerP);
+    assert!(
+        matches!(a.verdict, Verdict::Incomplete { failed, points } if failed == points),
+        "{:?}",
+        a.verdict
+    );
+}
