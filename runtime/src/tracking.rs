@@ -231,44 +231,6 @@ fn hungarian(cost: &[f64], rows: usize, cols: usize) -> Vec<Option<usize>> {
     result
 }
 
-/// Follows the first `initial` roots of `steps[0]` through the sweep.
-///
-/// Returns one path per mode (`initial` paths, each `steps.len()` long): the
-/// root index of the mode at every step, `None` where it has no acceptable
-/// continuation (or does not exist at step 0). A lost mode is matched again
-/// at later steps from the last root it had, so one bad point does not end
-/// it. Roots that no tracked mode takes are ignored.
-pub fn track(steps: &[Vec<Candidate>], initial: usize) -> Vec<Vec<Option<usize>>> {
-    let mut paths = vec![Vec::with_capacity(steps.len()); initial];
-    let Some(first) = steps.first() else {
-        return paths;
-    };
-    let mut last: Vec<Option<&Candidate>> = (0..initial).map(|i| first.get(i)).collect();
-    for (mode, path) in paths.iter_mut().enumerate() {
-        path.push((mode < first.len()).then_some(mode));
-    }
-    for step in &steps[1..] {
-        let live: Vec<usize> = (0..initial).filter(|&i| last[i].is_some()).collect();
-        let previous: Vec<&Candidate> = live.iter().filter_map(|&i| last[i]).collect();
-        let matched: Vec<Option<usize>> = assign(&previous, step, true)
-            .into_iter()
-            .map(|m| m.map(|(j, _)| j))
-            .collect();
-        let mut next_index = vec![None; initial];
-        for (&mode, j) in live.iter().zip(matched) {
-            next_index[mode] = j;
-        }
-        for (mode, path) in paths.iter_mut().enumerate() {
-            let j = next_index[mode];
-            if let Some(j) = j {
-                last[mode] = step.get(j);
-            }
-            path.push(j);
-        }
-    }
-    paths
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -334,149 +296,6 @@ mod tests {
         assert!((pair_cost(&a, &zero) - JUMP_WEIGHT.min(MAX_COST)).abs() < 1e-15);
     }
 
-    /// Crossing: two uncoupled modes with distinct shapes whose frequencies
-    /// cross; roots arrive sorted by frequency, as from an eigen solver, so
-    /// their indices swap at the crossing. The tracker must follow the shapes.
-    #[test]
-    fn crossing_modes_follow_shapes() {
-        for step in [0.25, 1.0, 4.0] {
-            let points = (10.0 / step) as usize + 1;
-            let steps: Vec<Vec<Candidate>> = (0..points)
-                .map(|k| {
-                    let u = k as f64 * step;
-                    let mut roots = vec![
-                        cand(10.0 + u, -0.01, real_shape(&[1.0, 0.02 * u])),
-                        cand(20.0 - u, -0.02, real_shape(&[-0.02 * u, 1.0])),
-                    ];
-                    roots.sort_by(|a, b| a.frequency.total_cmp(&b.frequency));
-                    roots
-                })
-                .collect();
-            let paths = track(&steps, 2);
-            for (k, roots) in steps.iter().enumerate() {
-                let first = &roots[paths[0][k].unwrap()];
-                let second = &roots[paths[1][k].unwrap()];
-                assert!(first.shape[0].re > 0.9 && second.shape[1].re > 0.9);
-            }
-            let last = points - 1;
-            assert_eq!((paths[0][0], paths[0][last]), (Some(0), Some(1)));
-        }
-    }
-
-    /// Veering: the same two modes weakly coupled. The frequencies never
-    /// cross and the shapes rotate into each other; with a fine sweep every
-    /// step has a clear continuation, so the lower branch stays the lower one
-    /// and ends with the other mode's shape. Roots arrive scrambled.
-    #[test]
-    fn veering_modes_keep_their_branch() {
-        let coupling = 10.0;
-        let steps: Vec<Vec<Candidate>> = (0..=100)
-            .map(|k| {
-                let u = k as f64 * 0.1;
-                let (a, d) = ((10.0 + u).powi(2), (20.0 - u).powi(2));
-                let half = 0.5 * (a - d);
-                let root = (half * half + coupling * coupling).sqrt();
-                let mut roots: Vec<Candidate> = [0.5 * (a + d) - root, 0.5 * (a + d) + root]
-                    .iter()
-                    .map(|&mu| cand(mu.sqrt(), 0.0, real_shape(&[coupling, mu - a])))
-                    .collect();
-                if k % 3 == 1 {
-                    roots.reverse();
-                }
-                roots
-            })
-            .collect();
-        let paths = track(&steps, 2);
-        let lower = if steps[0][0].frequency < steps[0][1].frequency {
-            0
-        } else {
-            1
-        };
-        for (k, roots) in steps.iter().enumerate() {
-            let (p, q) = (paths[lower][k].unwrap(), paths[1 - lower][k].unwrap());
-            assert!(roots[p].frequency < roots[q].frequency, "step {k}");
-        }
-        let end = &steps[100][paths[lower][100].unwrap()].shape;
-        assert!(mac(end, &real_shape(&[0.0, 1.0])) > 0.99);
-    }
-
-    /// Coalescence: a 2-DOF flutter-like problem s² x + A(U) x = 0 with the
-    /// non-symmetric A(U) = [[100, U], [−U, 144]]. The frequencies approach,
-    /// meet at U = 22 (a double root with one eigenvector), and then split
-    /// in damping into a flutter branch (σ > 0) and a stable one. Each mode
-    /// must keep its branch: frequency order before, damping sign after.
-    #[test]
-    fn coalescence_keeps_branches() {
-        let (a, d) = (100.0, 144.0);
-        let steps: Vec<Vec<Candidate>> = (0..=40)
-            .map(|k| {
-                let u = k as f64;
-                let disc = c(0.25 * (a - d) * (a - d) - u * u, 0.0).sqrt();
-                let mut roots: Vec<Candidate> =
-                    [c(0.5 * (a + d), 0.0) - disc, c(0.5 * (a + d), 0.0) + disc]
-                        .iter()
-                        .map(|&mu| {
-                            let r = mu.sqrt();
-                            let (omega, sigma) = (r.re, -r.im);
-                            let x1 = vec![c(u, 0.0), mu - a];
-                            let x2 = vec![c(d, 0.0) - mu, c(u, 0.0)];
-                            let norm = |x: &[c64]| x.iter().map(|z| z.norm_sqr()).sum::<f64>();
-                            let shape = if norm(&x1) >= norm(&x2) { x1 } else { x2 };
-                            cand(omega, 2.0 * sigma / omega, shape)
-                        })
-                        .collect();
-                if k % 2 == 1 {
-                    roots.reverse();
-                }
-                roots
-            })
-            .collect();
-        let paths = track(&steps, 2);
-        let root = |mode: usize, k: usize| &steps[k][paths[mode][k].unwrap()];
-        for (p, q) in paths[0].iter().zip(&paths[1]) {
-            assert!(p.is_some() && p != q);
-        }
-        for k in 0..22 {
-            assert!(root(0, k).frequency < root(1, k).frequency, "step {k}");
-        }
-        let sign = root(0, 23).damping.signum();
-        assert!(sign * root(1, 23).damping < 0.0);
-        for k in 23..=40 {
-            assert!(
-                sign * root(0, k).damping > 0.0 && sign * root(1, k).damping < 0.0,
-                "step {k}"
-            );
-        }
-    }
-
-    /// After a coalescence the two branches can share frequency and shape
-    /// (here exactly); only the damping, rising on one and falling on the
-    /// other, tells them apart. Roots arrive in alternating order.
-    #[test]
-    fn coalesced_branches_are_told_apart_by_damping() {
-        let shape = vec![c(1.0, 0.0), c(0.3, 0.2)];
-        let steps: Vec<Vec<Candidate>> = (0..20)
-            .map(|k| {
-                let g = 0.004 * k as f64;
-                let mut roots = vec![
-                    cand(15.0, g - 0.01, shape.clone()),
-                    cand(15.0, -g - 0.01, shape.clone()),
-                ];
-                if k % 2 == 1 {
-                    roots.reverse();
-                }
-                roots
-            })
-            .collect();
-        let paths = track(&steps, 2);
-        let split = |k: usize| {
-            steps[k][paths[0][k].unwrap()].damping - steps[k][paths[1][k].unwrap()].damping
-        };
-        for k in 2..20 {
-            assert!(split(k) * split(1) > 0.0, "step {k}");
-        }
-    }
-
     fn varied_set(n: usize) -> Vec<Candidate> {
         (0..n)
             .map(|i| {
@@ -537,29 +356,16 @@ mod tests {
         assert_eq!(more, vec![Some(1), Some(2)]);
         let other_length = vec![cand(10.0, 0.0, real_shape(&[1.0]))];
         assert_eq!(match_roots(&set[..1], &other_length), vec![None]);
-        assert!(track(&[], 3).iter().all(|p| p.is_empty()));
-        assert_eq!(track(&[], 3).len(), 3);
-        assert!(track(std::slice::from_ref(&set), 0).is_empty());
-        assert_eq!(
-            track(&[set[..1].to_vec(), set.clone()], 2),
-            vec![vec![Some(0), Some(0)], vec![None, None]]
-        );
     }
 
     #[test]
-    fn hopeless_pairs_are_none_and_lost_modes_return() {
+    fn hopeless_pairs_are_none() {
         let a = cand(10.0, 0.0, real_shape(&[1.0, 0.0]));
         let far = cand(30.0, 0.0, real_shape(&[0.0, 1.0]));
         assert_eq!(
             match_roots(std::slice::from_ref(&a), std::slice::from_ref(&far)),
             vec![None]
         );
-        let steps = vec![
-            vec![a.clone()],
-            vec![far.clone()],
-            vec![far, cand(10.1, 0.0, real_shape(&[1.0, 0.01]))],
-        ];
-        assert_eq!(track(&steps, 1), vec![vec![Some(0), None, Some(1)]]);
     }
 
     #[test]
@@ -621,20 +427,6 @@ mod tests {
             let total: f64 = got.iter().enumerate().map(|(i, j)| j.map_or(MAX_COST, |j| cost[i][j])).sum();
             let best = brute_force(&cost, 0, &mut vec![false; next.len()]);
             prop_assert!(total <= best + 1e-9, "{} > {}", total, best);
-        }
-
-        #[test]
-        fn tracked_paths_are_distinct(
-            steps in prop::collection::vec(prop::collection::vec(candidate(), 0..8), 0..6),
-            initial in 0usize..10,
-        ) {
-            let paths = track(&steps, initial);
-            prop_assert_eq!(paths.len(), initial);
-            for (k, step) in steps.iter().enumerate() {
-                let at: Vec<Option<usize>> = paths.iter().map(|p| p[k]).collect();
-                prop_assert!(at.iter().flatten().all(|&j| j < step.len()));
-                prop_assert!(is_distinct(&at));
-            }
         }
     }
 }
