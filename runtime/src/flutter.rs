@@ -8,11 +8,10 @@ use crate::case::{Case, Kind, SweepVariable};
 use crate::error::{AnalysisError, Error, InputError};
 use crate::linalg;
 use crate::model::Model;
-use crate::modes::ModeKind;
 use crate::solver::k_method::{HarmonicAero, KMethod};
 use crate::solver::p_method::{PMethod, StateSpace, StateSpaceAero};
 use crate::solver::pk_method::PkMethod;
-use crate::solver::{trace, FlutterPoint, StartModes, Trace};
+use crate::solver::{trace, DivergencePoint, FlutterPoint, StartModes, Trace};
 use faer::{c64, Mat};
 
 /// The analysis methods (DESIGN.md, "Command line").
@@ -101,7 +100,7 @@ pub struct FlutterAnalysis {
     pub trace: Trace,
     /// Flutter points inside [from, to].
     pub flutter: Vec<FlutterPoint>,
-    pub divergence: Vec<FlutterPoint>,
+    pub divergence: Vec<DivergencePoint>,
     pub verdict: Verdict,
     pub warnings: Vec<String>,
 }
@@ -481,7 +480,7 @@ pub(crate) fn divergence(
     from: f64,
     to: f64,
     points: usize,
-) -> (Vec<FlutterPoint>, Vec<(f64, String)>) {
+) -> (Vec<DivergencePoint>, Vec<(f64, String)>) {
     let negatives = |u: f64| -> Result<usize, AnalysisError> {
         let s = static_stiffness(u)?;
         let e = linalg::eig_real(s.as_ref()).map_err(|e| {
@@ -519,20 +518,14 @@ fn bisect_increases(
     negatives: &dyn Fn(f64) -> Result<usize, AnalysisError>,
     a: (f64, usize),
     b: (f64, usize),
-    out: &mut Vec<FlutterPoint>,
+    out: &mut Vec<DivergencePoint>,
 ) {
     let m = 0.5 * (a.0 + b.0);
     let count = match negatives(m) {
         Ok(count) if b.0 - a.0 > 1e-9 * b.0.abs() => count,
         // Converged, or unsolvable inside the bracket: its middle is the point.
         _ => {
-            out.push(FlutterPoint {
-                speed: m,
-                frequency: 0.0,
-                mode: 0,
-                kind: ModeKind::Torsion,
-                reduced_frequency: Some(0.0),
-            });
+            out.push(DivergencePoint { speed: m });
             return;
         }
     };

@@ -781,7 +781,7 @@ fn sweep(
                 Ok((c, a)) => json!({
                     "value": v,
                     "flutter": a.flutter.iter().map(|p| report::flutter::point_json(c, a, p)).collect::<Vec<_>>(),
-                    "divergence": a.divergence.iter().map(|p| report::flutter::point_json(c, a, p)).collect::<Vec<_>>(),
+                    "divergence": a.divergence.iter().map(|p| report::flutter::divergence_json(c, a, p)).collect::<Vec<_>>(),
                     "warnings": a.warnings,
                 }),
                 Err(e) => json!({

@@ -173,6 +173,22 @@ fn flutter_json_csv_and_plot() {
         assert!(!f[key].is_null(), "flutter point lacks {key}: {f}");
     }
     assert!(v["divergence"].is_array());
+    // The V-g data: every tracked mode has one value (or null) per solved point.
+    let points = v["roots"]["points"].as_u64().expect("roots.points") as usize;
+    assert!(points >= 41);
+    let modes = v["roots"]["modes"].as_array().expect("roots.modes");
+    assert_eq!(modes.len(), 6);
+    for m in modes {
+        for key in [
+            "speed",
+            "frequency_rad_s",
+            "damping_g",
+            "sigma_1_s",
+            "reduced_frequency",
+        ] {
+            assert_eq!(m[key].as_array().map(Vec::len), Some(points), "{key}");
+        }
+    }
     let text = read(&csv);
     let mut lines = text.lines();
     assert_eq!(

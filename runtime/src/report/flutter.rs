@@ -5,7 +5,7 @@ use crate::case::{Case, Kind, SweepVariable};
 use crate::flutter::{FlutterAnalysis, Verdict};
 use crate::model::rad_s_to_rpm;
 use crate::report::plot;
-use crate::solver::FlutterPoint;
+use crate::solver::{Branch, DivergencePoint, FlutterPoint, Root};
 use serde_json::{json, Value};
 use std::f64::consts::PI;
 
@@ -26,32 +26,74 @@ pub fn display_speed(v: SweepVariable, speed: f64) -> f64 {
     }
 }
 
-/// One flutter or divergence point as DESIGN.md's JSON contract gives it.
+/// Where a point lies, in the keys DESIGN.md's JSON contract gives it:
+/// airspeed of a wing, rotor speed (and ratio, tip speed) or forward speed
+/// of a rotor.
+fn place_json(case: &Case, a: &FlutterAnalysis, speed: f64) -> Value {
+    match (case.kind, a.variable) {
+        (Kind::Wing, _) => json!({ "speed_m_s": speed }),
+        (Kind::Rotor { rotor_speed, .. }, SweepVariable::RotorSpeed) => json!({
+            "rotor_speed_rpm": rad_s_to_rpm(speed),
+            "rotor_speed_ratio": speed / rotor_speed,
+            "tip_speed_m_s": speed * case.span.tip,
+        }),
+        (Kind::Rotor { rotor_speed, .. }, _) => json!({
+            "speed_m_s": speed,
+            "rotor_speed_rpm": rad_s_to_rpm(rotor_speed),
+            "rotor_speed_ratio": 1.0,
+            "tip_speed_m_s": rotor_speed * case.span.tip + speed,
+        }),
+    }
+}
+
+/// One flutter point as DESIGN.md's JSON contract gives it.
 pub fn point_json(case: &Case, a: &FlutterAnalysis, p: &FlutterPoint) -> Value {
-    let mut o = json!({
-        "frequency_rad_s": p.frequency,
-        "frequency_hz": p.frequency / (2.0 * PI),
-        "mode": p.mode,
-        "kind": p.kind.name(),
-    });
+    let mut o = place_json(case, a, p.speed);
+    o["frequency_rad_s"] = json!(p.frequency);
+    o["frequency_hz"] = json!(p.frequency / (2.0 * PI));
+    o["mode"] = json!(p.mode);
+    o["kind"] = json!(p.kind.name());
     if let Some(k) = p.reduced_frequency {
         o["reduced_frequency"] = json!(k);
     }
-    match (case.kind, a.variable) {
-        (Kind::Wing, _) => o["speed_m_s"] = json!(p.speed),
-        (Kind::Rotor { rotor_speed, .. }, SweepVariable::RotorSpeed) => {
-            o["rotor_speed_rpm"] = json!(rad_s_to_rpm(p.speed));
-            o["rotor_speed_ratio"] = json!(p.speed / rotor_speed);
-            o["tip_speed_m_s"] = json!(p.speed * case.span.tip);
-        }
-        (Kind::Rotor { rotor_speed, .. }, _) => {
-            o["speed_m_s"] = json!(p.speed);
-            o["rotor_speed_rpm"] = json!(rad_s_to_rpm(rotor_speed));
-            o["rotor_speed_ratio"] = json!(1.0);
-            o["tip_speed_m_s"] = json!(rotor_speed * case.span.tip + p.speed);
-        }
-    }
     o
+}
+
+/// One divergence point: static (ω = 0), of no tracked mode.
+pub fn divergence_json(case: &Case, a: &FlutterAnalysis, p: &DivergencePoint) -> Value {
+    let mut o = place_json(case, a, p.speed);
+    o["frequency_rad_s"] = json!(0.0);
+    o["frequency_hz"] = json!(0.0);
+    o["kind"] = json!("static");
+    o
+}
+
+/// Every tracked root at every solved sweep point, mode by mode (null
+/// where the mode has no root): the V-g / V-ω data.
+fn roots_json(a: &FlutterAnalysis) -> Value {
+    let column = |b: &Branch, f: &dyn Fn(&Root) -> Option<f64>| -> Vec<Option<f64>> {
+        b.roots
+            .iter()
+            .map(|r| r.as_ref().and_then(f).filter(|x| x.is_finite()))
+            .collect()
+    };
+    let modes: Vec<Value> = a
+        .trace
+        .branches
+        .iter()
+        .map(|b| {
+            json!({
+                "mode": b.mode,
+                "kind": b.kind.name(),
+                "speed": column(b, &|r| Some(display_speed(a.variable, r.speed))),
+                "frequency_rad_s": column(b, &|r| Some(r.frequency)),
+                "damping_g": column(b, &|r| Some(r.damping)),
+                "sigma_1_s": column(b, &|r| r.sigma),
+                "reduced_frequency": column(b, &|r| r.reduced_frequency),
+            })
+        })
+        .collect();
+    json!({ "points": a.trace.parameters.len(), "modes": modes })
 }
 
 /// The `flutter` JSON document.
@@ -62,7 +104,8 @@ pub fn analysis_json(case: &Case, a: &FlutterAnalysis) -> Value {
         "method": a.method.name(),
         "sweep": { "variable": name, "unit": unit, "from": display_speed(a.variable, a.from), "to": display_speed(a.variable, a.to) },
         "flutter": a.flutter.iter().map(|p| point_json(case, a, p)).collect::<Vec<_>>(),
-        "divergence": a.divergence.iter().map(|p| point_json(case, a, p)).collect::<Vec<_>>(),
+        "divergence": a.divergence.iter().map(|p| divergence_json(case, a, p)).collect::<Vec<_>>(),
+        "roots": roots_json(a),
         "modes": a.trace.branches.iter().map(|b| json!({"mode": b.mode, "kind": b.kind.name()})).collect::<Vec<_>>(),
         "verdict": verdict_json(a),
         "gaps": a.trace.gaps.iter().map(|g| json!({"mode": g.mode, "points": g.points, "first": display_speed(a.variable, g.first)})).collect::<Vec<_>>(),
@@ -140,22 +183,33 @@ pub fn table(case: &Case, a: &FlutterAnalysis) -> String {
         "{:<11} {:>22} {:>12} {:>10} {:>6} {:>9}\n",
         "point", head, "ω (rad/s)", "f (Hz)", "mode", "kind"
     ));
-    for (what, pts) in [("flutter", &a.flutter), ("divergence", &a.divergence)] {
-        for p in pts.iter() {
-            out.push_str(&format!(
-                "{:<11} {:>22.3} {:>12.3} {:>10.4} {:>6} {:>9}\n",
-                what,
-                display_speed(a.variable, p.speed),
+    let rows = a
+        .flutter
+        .iter()
+        .map(|p| {
+            (
+                "flutter",
+                p.speed,
                 p.frequency,
-                p.frequency / (2.0 * PI),
-                if p.mode == 0 {
-                    "-".to_string()
-                } else {
-                    p.mode.to_string()
-                },
-                if p.mode == 0 { "static" } else { p.kind.name() }
-            ));
-        }
+                p.mode.to_string(),
+                p.kind.name(),
+            )
+        })
+        .chain(
+            a.divergence
+                .iter()
+                .map(|p| ("divergence", p.speed, 0.0, "-".to_string(), "static")),
+        );
+    for (what, speed, frequency, mode, kind) in rows {
+        out.push_str(&format!(
+            "{:<11} {:>22.3} {:>12.3} {:>10.4} {:>6} {:>9}\n",
+            what,
+            display_speed(a.variable, speed),
+            frequency,
+            frequency / (2.0 * PI),
+            mode,
+            kind
+        ));
     }
     out.push_str(&summary(a));
     out.push('\n');
@@ -247,13 +301,13 @@ pub fn vg_plot(case: &Case, a: &FlutterAnalysis) -> plot::VgPlot {
             }
         })
         .collect();
-    let mark = |p: &FlutterPoint, what: &str| plot::Mark {
-        x: display_speed(a.variable, p.speed),
-        frequency: p.frequency,
+    let mark = |speed: f64, frequency: f64, what: &str| plot::Mark {
+        x: display_speed(a.variable, speed),
+        frequency,
         label: format!(
             "{what} {:.1} {unit}, {:.1} rad/s",
-            display_speed(a.variable, p.speed),
-            p.frequency
+            display_speed(a.variable, speed),
+            frequency
         ),
     };
     plot::VgPlot {
@@ -265,8 +319,16 @@ pub fn vg_plot(case: &Case, a: &FlutterAnalysis) -> plot::VgPlot {
             "Damping g = 2σ/ω".into()
         },
         modes,
-        flutter: a.flutter.iter().map(|p| mark(p, "flutter")).collect(),
-        divergence: a.divergence.iter().map(|p| mark(p, "divergence")).collect(),
+        flutter: a
+            .flutter
+            .iter()
+            .map(|p| mark(p.speed, p.frequency, "flutter"))
+            .collect(),
+        divergence: a
+            .divergence
+            .iter()
+            .map(|p| mark(p.speed, 0.0, "divergence"))
+            .collect(),
     }
 }
 

@@ -76,7 +76,15 @@ pub trait RootSolver: Sync {
     }
 }
 
-/// A flutter or divergence point.
+/// A static divergence point: a real root of the aeroelastic system
+/// crossing zero (ω = 0). It belongs to no tracked mode.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DivergencePoint {
+    /// The sweep parameter (airspeed, rotor speed or forward speed, SI).
+    pub speed: f64,
+}
+
+/// A flutter point: a tracked mode's damping crossing zero upward.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FlutterPoint {
     pub speed: f64,
