@@ -23,6 +23,8 @@ fn nice_step(span: f64, max_n: usize) -> f64 {
         .unwrap_or(10.0 * mag)
 }
 
+/// Round tick values and labels; computed before the frame exists, since the layout
+/// measures the labels.
 pub(super) fn ticks(range: (f64, f64), max_n: usize) -> Ticks {
     let (lo, hi) = range;
     let step = nice_step(hi - lo, max_n.max(2));
@@ -157,6 +159,8 @@ pub(super) fn draw_title(c: &Canvas, title: &str, lay: &VLayout) -> Res {
     )
 }
 
+/// Grid lines by hand, not `configure_mesh`: the mesh draws `<line>`s on a whole-pixel
+/// frame, which changes the picture.
 pub(super) fn draw_grid(c: &Canvas, p: &Panel) -> Res {
     let w = c.st.stroke(1.0);
     for &x in &p.xt.values {
@@ -170,7 +174,7 @@ pub(super) fn draw_grid(c: &Canvas, p: &Panel) -> Res {
     Ok(())
 }
 
-/// Frame box, tick marks, tick labels and axis titles.
+/// Frame box, tick marks, tick labels and axis titles; by hand, as [`draw_grid`].
 pub(super) fn draw_axes(c: &Canvas, p: &Panel, x_desc: Option<&str>, y_desc: &str) -> Res {
     let st = &c.st;
     let r = p.f.r;

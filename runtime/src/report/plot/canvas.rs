@@ -10,6 +10,9 @@ use super::error::{check_size, PlotError, Res};
 use super::geom::{extent, Pt, Rect};
 use super::style::{text_w, Font, Marker, Style, BOX_EDGE, DIVERGENCE, FLUTTER, FLUTTER_EDGE};
 
+/// A plotters drawing area plus the house style. Plots draw on it directly, not through
+/// `ChartBuilder`: frames have fractional pixel edges, while plotters' `Cartesian2d` maps
+/// onto a whole-pixel area with `floor`, which would move every line by up to a pixel.
 pub(super) struct Canvas<'a> {
     area: DrawingArea<SVGBackend<'a>, Shift>,
     pub(super) st: Style,
@@ -53,6 +56,7 @@ impl Canvas<'_> {
             .map_err(render_err)
     }
 
+    /// Dashes by hand: plotters' `DashedPathElement` works from whole-pixel ends and sizes.
     pub(super) fn dashed(&self, a: Pt, b: Pt, color: RGBColor, width: u32, dash: f64) -> Res {
         let len = (b.0 - a.0).hypot(b.1 - a.1);
         let period = self.st.px(dash) * 1.7;

@@ -151,7 +151,8 @@ pub(super) fn clip_segment(a: Pt, b: Pt, w: &Window) -> Option<(f64, f64)> {
 }
 
 /// Clipped pieces of a polyline (gaps at non-plottable points) plus the isolated
-/// points that have no neighbour to join to.
+/// points that have no neighbour to join to. Plotters does not clip series at the
+/// plotting area, so this is done here.
 pub(super) fn clip_polyline(points: &[Pt], w: &Window) -> (Vec<Vec<Pt>>, Vec<Pt>) {
     let mut lines = Vec::new();
     let mut singles = Vec::new();

@@ -1,4 +1,5 @@
-//! Legend layout and drawing, and placing legends and labels where they hide least.
+//! Legend layout and drawing, and placing legends and labels where they hide least
+//! (plotters has fixed legend spots only and no label placement).
 
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, VPos};
@@ -47,6 +48,8 @@ pub(super) struct Legend {
     pub(super) h: f64,
 }
 
+/// Legend size in up to four columns. Hand-written, not `configure_series_labels`:
+/// plotters' legend is one column at fixed spots, sized by a 0.7-em text estimate.
 pub(super) fn legend_layout(c: &Canvas, items: Vec<Item>, max_h: f64) -> Legend {
     let st = &c.st;
     let f = st.legend();
@@ -80,6 +83,7 @@ pub(super) fn legend_layout(c: &Canvas, items: Vec<Item>, max_h: f64) -> Legend 
     }
 }
 
+/// Draws the legend with its top-left corner at `at`.
 pub(super) fn draw_legend(c: &Canvas, lg: &Legend, at: (f64, f64)) -> Res {
     let st = &c.st;
     if lg.items.is_empty() {

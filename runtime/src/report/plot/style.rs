@@ -34,9 +34,8 @@ pub(super) fn colour(i: usize) -> RGBColor {
     PALETTE[i % PALETTE.len()]
 }
 
-// ---------------------------------------------------------------------------
-// Text metrics (DejaVu Sans-like widths, on the generous side)
-
+/// Em width of `c`, DejaVu Sans-like and on the generous side (plotters' own SVG
+/// estimate, 0.7 em for every character, is too crude to lay out legends and labels).
 fn char_em(c: char) -> f64 {
     match c {
         'i' | 'j' | 'l' | '.' | ',' | ':' | ';' | '\'' | '|' | '!' => 0.30,
@@ -49,6 +48,7 @@ fn char_em(c: char) -> f64 {
     }
 }
 
+/// Estimated width of `s` in px.
 pub(super) fn text_w(s: &str, f: Font) -> f64 {
     let k = if f.bold { 1.08 } else { 1.0 };
     s.chars().map(char_em).sum::<f64>() * f.px * k
@@ -123,6 +123,7 @@ impl Style {
     }
 }
 
+/// Marker shapes, drawn by hand: plotters has only a circle, a cross and an equilateral triangle.
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
 pub(super) enum Marker {
     Circle,
