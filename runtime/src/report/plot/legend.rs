@@ -10,6 +10,7 @@ use super::error::Res;
 use super::geom::{sample_px, Pt, Rect, Window};
 use super::style::{text_w, Marker, BOX_EDGE, TEXT_SOFT};
 
+/// Legend name of series `i`: `name` trimmed and cut at 48 characters, or "`kind` i+1".
 pub(super) fn name_or(name: &str, kind: &str, i: usize) -> String {
     let name = name.trim();
     if name.is_empty() {
