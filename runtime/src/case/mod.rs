@@ -1,0 +1,153 @@
+//! Case files: reading, `--set` overrides and validation.
+//!
+//! A case is one TOML file (DESIGN.md, "Case files"). Reading goes
+//! text → TOML table → overrides ([`overrides`]) → typed raw case ([`raw`]) →
+//! validated [`Case`] ([`validate`]); every error names the file, the dotted
+//! key and, where the key is in the file, its line ([`locate`]). Unknown keys
+//! are rejected (a misspelt key silently ignored would change the analysis
+//! without telling anyone).
+
+mod locate;
+mod overrides;
+mod raw;
+mod validate;
+
+pub use locate::locate_line;
+pub use overrides::{check_numeric_key, parse_value, Override};
+
+use crate::error::InputError;
+use crate::section::Span;
+use std::path::{Path, PathBuf};
+
+/// Largest term count per shape-function family the kernels were generated for.
+pub const MAX_TERMS: usize = kernels::MAX_TERMS;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FlapRoot {
+    /// W starts at x (eqs. 2-4, 4-5): a flap hinge at the root.
+    Hinged,
+    /// W starts at x² (eq. 3-8): a clamped root.
+    Clamped,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Kind {
+    /// A cantilevered fixed wing.
+    Wing,
+    /// A rotating blade.
+    Rotor {
+        flap: FlapRoot,
+        blades: u32,
+        /// Nominal rotor speed Ω0, rad/s.
+        rotor_speed: f64,
+    },
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ExpansionMethod {
+    RayleighRitz,
+    Galerkin,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BasisKind {
+    /// The thesis's monomials (eqs. 3-8, 4-5).
+    Monomial,
+    /// xᵖ × shifted Legendre: the same space, well conditioned.
+    Legendre,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Expansion {
+    pub method: ExpansionMethod,
+    pub basis: BasisKind,
+    pub bending_terms: usize,
+    pub torsion_terms: usize,
+}
+
+/// Optional analysis settings; each method reads the ones it needs.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Analysis {
+    pub method: Option<String>,
+    pub states: Option<usize>,
+    /// Peters–He by harmonics × order (Table 3.1): the highest harmonic r and
+    /// polynomial order j − 1; both or neither.
+    pub harmonics: Option<u32>,
+    pub order: Option<u32>,
+    pub aspect_ratio: Option<f64>,
+    pub inflow_ratio: Option<f64>,
+    pub frequency_ratio: Option<f64>,
+    pub forward_speed: Option<f64>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SweepVariable {
+    Airspeed,
+    RotorSpeed,
+    ForwardSpeed,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sweep {
+    pub variable: SweepVariable,
+    /// In the variable's unit: m/s, or rpm for the rotor speed.
+    pub from: f64,
+    pub to: f64,
+    pub points: usize,
+}
+
+/// A validated case.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Case {
+    pub file: PathBuf,
+    pub title: String,
+    pub kind: Kind,
+    pub span: Span,
+    pub expansion: Expansion,
+    pub air_density: f64,
+    pub analysis: Analysis,
+    pub sweep: Option<Sweep>,
+}
+
+/// Reads and validates a case file, applying overrides first.
+pub fn load(path: &Path, overrides: &[Override]) -> Result<Case, InputError> {
+    let text = std::fs::read_to_string(path).map_err(|e| {
+        InputError::new(path, None, None, format!("cannot read the case file ({e})"))
+    })?;
+    parse(path, &text, overrides)
+}
+
+/// Parses case text (as read from `path`), applying overrides first.
+pub fn parse(path: &Path, text: &str, overrides: &[Override]) -> Result<Case, InputError> {
+    let mut table: toml::Table = text.parse().map_err(|e: toml::de::Error| {
+        let line = e.span().map(|s| locate::line_of(text, s.start));
+        InputError::new(
+            path,
+            None,
+            line,
+            format!("is not valid TOML: {}", first_line(e.message())),
+        )
+    })?;
+    for o in overrides {
+        overrides::apply(&mut table, o)
+            .map_err(|m| InputError::new(path, Some(&o.key), None, format!("--set: {m}")))?;
+    }
+    let invalid =
+        |(key, msg): Invalid| InputError::new(path, Some(&key), None, msg).locate(text, overrides);
+    raw::check_tables(&table).map_err(invalid)?;
+    let raw = raw::read(table).map_err(|(key, msg)| {
+        InputError::new(path, key.as_deref(), None, msg).locate(text, overrides)
+    })?;
+    validate::validate(path, raw).map_err(invalid)
+}
+
+/// A bad value: its dotted key and what is wrong with it.
+type Invalid = (String, String);
+
+fn bad(key: impl Into<String>, msg: impl Into<String>) -> Invalid {
+    (key.into(), msg.into())
+}
+
+fn first_line(s: &str) -> &str {
+    s.lines().next().unwrap_or(s).trim()
+}
