@@ -151,3 +151,69 @@ fn bad(key: impl Into<String>, msg: impl Into<String>) -> Invalid {
 fn first_line(s: &str) -> &str {
     s.lines().next().unwrap_or(s).trim()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const WING: &str = "title = \"t\"\n[structure]\nkind = \"wing\"\nlength = 2\n\
+                        [structure.section]\nmass_per_length = 10\nchord = 0.4\n\
+                        cg_offset = 0.02\npolar_inertia = 0.5\nei = 1e4\ngj = 1e3\n\
+                        elastic_axis = -0.2\n";
+
+    fn parse_err(text: &str, sets: &[&str]) -> InputError {
+        let overrides: Vec<_> = sets.iter().map(|s| Override::parse(s).unwrap()).collect();
+        parse(Path::new("w.toml"), text, &overrides).expect_err("invalid case")
+    }
+
+    #[test]
+    fn a_bad_value_in_the_file_has_its_line() {
+        let text = WING.replace("chord = 0.4", "chord = -0.4");
+        let e = parse_err(&text, &[]);
+        assert_eq!(
+            e.to_string(),
+            "w.toml, line 7, key `structure.section.chord`: must be a positive number, not -0.4."
+        );
+    }
+
+    #[test]
+    fn a_bad_value_from_an_override_has_no_line() {
+        let e = parse_err(WING, &["structure.section.chord=-1"]);
+        assert_eq!(
+            (e.key.as_deref(), e.line),
+            (Some("structure.section.chord"), None)
+        );
+        assert_eq!(e.message, "must be a positive number, not -1");
+        let e = parse_err(WING, &["structure.length.x=1"]);
+        assert_eq!(
+            e.to_string(),
+            "w.toml, key `structure.length.x`: --set: `length` is a value, not a table."
+        );
+    }
+
+    #[test]
+    fn overrides_change_the_case() {
+        let overrides = [Override::parse("air.density=1.0").unwrap()];
+        let c = parse(Path::new("w.toml"), WING, &overrides).unwrap();
+        assert_eq!((c.title.as_str(), c.air_density), ("t", 1.0));
+    }
+
+    #[test]
+    fn unreadable_input_is_located() {
+        let e = parse_err("title = \"t\"\n[air\n", &[]);
+        assert_eq!((e.key.as_deref(), e.line), (None, Some(2)));
+        assert!(
+            e.message.starts_with("is not valid TOML: "),
+            "{}",
+            e.message
+        );
+        let e = parse_err(&format!("{WING}[air]\ndensty = 1\n"), &[]);
+        assert_eq!((e.key.as_deref(), e.line), (Some("air.densty"), Some(14)));
+        let e = load(Path::new("/nonexistent/w.toml"), &[]).unwrap_err();
+        assert!(
+            e.message.starts_with("cannot read the case file"),
+            "{}",
+            e.message
+        );
+    }
+}

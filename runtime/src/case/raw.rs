@@ -203,3 +203,100 @@ fn display_path(p: &str) -> Option<String> {
         Some(out)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn table(text: &str) -> toml::Table {
+        text.parse().expect("valid TOML")
+    }
+
+    fn read_err(text: &str) -> (Option<String>, String) {
+        read(table(text)).err().expect("a raw-schema error")
+    }
+
+    #[test]
+    fn unknown_keys_are_named_in_full() {
+        let not_a_key = "is not a case key (see the case-file reference in README.md)";
+        let head = "[structure]\nkind = \"wing\"\nlength = 1\n";
+        for (extra, key) in [
+            ("colour = 1\n", "structure.colour"),
+            (
+                "[[structure.segment]]\n[[structure.segment]]\nchrd = 1\n",
+                "structure.segment.2.chrd",
+            ),
+            ("[air]\ndensity = 1\ntemp = 1\n", "air.temp"),
+        ] {
+            assert_eq!(
+                read_err(&format!("{head}{extra}")),
+                (Some(key.to_string()), not_a_key.to_string()),
+                "{extra}"
+            );
+        }
+        assert_eq!(
+            read_err(&format!("speed = 1\n{head}")),
+            (Some("speed".to_string()), not_a_key.to_string())
+        );
+    }
+
+    #[test]
+    fn type_errors_give_the_key() {
+        let (key, msg) = read_err("[structure]\nkind = \"wing\"\nlength = \"long\"\n");
+        assert_eq!(key.as_deref(), Some("structure.length"));
+        assert!(msg.starts_with("invalid type: string \"long\""), "{msg}");
+        let (key, msg) = read_err("[structure]\nkind = \"wing\"\n");
+        assert_eq!(key.as_deref(), Some("structure"));
+        assert_eq!(msg, "missing field `length`");
+        let (key, msg) = read_err("title = \"t\"\n");
+        assert_eq!(key, None);
+        assert_eq!(msg, "missing field `structure`");
+    }
+
+    #[test]
+    fn entries_are_counted_from_one() {
+        assert_eq!(
+            display_path("structure.segment[0].chord").as_deref(),
+            Some("structure.segment.1.chord")
+        );
+        assert_eq!(
+            display_path("structure.station[11]").as_deref(),
+            Some("structure.station.12")
+        );
+        assert_eq!(display_path("."), None);
+        assert_eq!(display_path(""), None);
+    }
+
+    #[test]
+    fn tables_must_be_tables() {
+        for (text, key, msg) in [
+            (
+                "air = [5.0]\n",
+                "air",
+                "must be a table ([air] and its keys), not array",
+            ),
+            (
+                "[structure]\nsection = 3\n",
+                "structure.section",
+                "must be a table ([structure.section] and its keys), not integer",
+            ),
+            (
+                "[structure]\nsegment = { from = 0 }\n",
+                "structure.segment",
+                "must be an array of tables ([[structure.segment]] entries), not table",
+            ),
+            (
+                "[structure]\nstation = [{ r = 0 }, 1]\n",
+                "structure.station.2",
+                "must be a table of section keys ([[structure.station]]), not integer",
+            ),
+        ] {
+            assert_eq!(
+                check_tables(&table(text)),
+                Err((key.to_string(), msg.to_string())),
+                "{text}"
+            );
+        }
+        assert_eq!(check_tables(&table("[air]\ndensity = 1\n")), Ok(()));
+    }
+}

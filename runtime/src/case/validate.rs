@@ -1,13 +1,14 @@
 //! Validation: the raw case → a validated [`Case`], with unit conversions
-//! (rpm → rad/s, E × I → EI, cg_position → cg_offset).
+//! (rpm → rad/s here; E × I → EI and cg_position → cg_offset in [`span`]).
 
-use super::raw::{RawCase, RawSection, RawStructure};
+use super::raw::RawCase;
 use super::{
     bad, Analysis, BasisKind, Case, Expansion, ExpansionMethod, FlapRoot, Invalid, Kind, Sweep,
     SweepVariable, MAX_TERMS,
 };
-use crate::section::{Section, Segment, Span};
 use std::path::Path;
+
+mod span;
 
 fn positive(key: &str, v: f64) -> Result<f64, Invalid> {
     if v.is_finite() && v > 0.0 {
@@ -94,7 +95,7 @@ pub(super) fn validate(path: &Path, raw: RawCase) -> Result<Case, Invalid> {
             ))
         }
     };
-    let span = validate_span(s, root, length)?;
+    let span = span::validate_span(s, root, length)?;
 
     let e = raw.expansion.as_ref();
     let method = match e
@@ -288,249 +289,154 @@ pub(super) fn validate(path: &Path, raw: RawCase) -> Result<Case, Invalid> {
     })
 }
 
-fn validate_span(s: &RawStructure, root: f64, tip: f64) -> Result<Span, Invalid> {
-    let given = [
-        s.section.is_some(),
-        s.segment.is_some(),
-        s.station.is_some(),
-    ];
-    match given.iter().filter(|g| **g).count() {
-        1 => {}
-        0 => return Err(bad("structure.section", "is missing: give [structure.section], [[structure.segment]] or [[structure.station]]")),
-        _ => return Err(bad("structure", "gives more than one of [structure.section], [[structure.segment]] and [[structure.station]]; give one")),
-    }
-    let moduli = (s.e_modulus, s.g_modulus);
-    let only = |key: &str, sec: &RawSection, allowed: &[&str]| -> Result<(), Invalid> {
-        for (name, given) in [
-            ("from", sec.from.is_some()),
-            ("to", sec.to.is_some()),
-            ("r", sec.r.is_some()),
-        ] {
-            if given && !allowed.contains(&name) {
-                return Err(bad(format!("{key}.{name}"), "is not a key of this table"));
-            }
-        }
-        Ok(())
-    };
-    let segments = if let Some(sec) = &s.section {
-        only("structure.section", sec, &[])?;
-        vec![Segment {
-            from: root,
-            to: tip,
-            section: section("structure.section", sec, moduli)?,
-        }]
-    } else if let Some(segs) = &s.segment {
-        if segs.is_empty() {
-            return Err(bad("structure.segment", "is empty"));
-        }
-        let mut out = Vec::with_capacity(segs.len());
-        for (i, g) in segs.iter().enumerate() {
-            let key = format!("structure.segment.{}", i + 1);
-            only(&key, g, &["from", "to"])?;
-            let from = finite(
-                &format!("{key}.from"),
-                g.from
-                    .ok_or_else(|| bad(format!("{key}.from"), "is missing"))?,
-            )?;
-            let to = finite(
-                &format!("{key}.to"),
-                g.to.ok_or_else(|| bad(format!("{key}.to"), "is missing"))?,
-            )?;
-            if to <= from {
-                return Err(bad(
-                    format!("{key}.to"),
-                    format!("must be greater than `from` = {from} m, not {to}"),
-                ));
-            }
-            let expected = if i == 0 {
-                root
-            } else {
-                out.last().map(|p: &Segment| p.to).unwrap_or(root)
-            };
-            if (from - expected).abs() > 1e-9 * tip.max(1.0) {
-                let what = if i == 0 {
-                    format!("must start at the root, r = {root} m")
-                } else if from < expected {
-                    format!("overlaps the previous segment, which ends at {expected} m")
-                } else {
-                    format!("leaves a gap after the previous segment, which ends at {expected} m")
-                };
-                return Err(bad(format!("{key}.from"), format!("{what}; it is {from}")));
-            }
-            out.push(Segment {
-                from: expected,
-                to,
-                section: section(&key, g, moduli)?,
-            });
-        }
-        let last = out.last().map(|s| s.to).unwrap_or(tip);
-        if (last - tip).abs() > 1e-6 * tip.max(1.0) {
-            return Err(bad(
-                format!("structure.segment.{}.to", out.len()),
-                format!("must end at the tip, structure.length = {tip} m; it is {last}"),
-            ));
-        }
-        if let Some(l) = out.last_mut() {
-            l.to = tip;
-        }
-        out
-    } else {
-        // Stations: each station's properties hold from the midpoint with the
-        // previous station to the midpoint with the next; the first reaches back
-        // to the root and the last out to the tip ("nearest station", as the
-        // thesis distributes Couch's lumped masses, Appendix A).
-        let st = s.station.as_deref().unwrap_or(&[]);
-        if st.is_empty() {
-            return Err(bad("structure.station", "is empty"));
-        }
-        let mut prev = f64::NEG_INFINITY;
-        let mut rs = Vec::with_capacity(st.len());
-        for (i, p) in st.iter().enumerate() {
-            only(&format!("structure.station.{}", i + 1), p, &["r"])?;
-            let key = format!("structure.station.{}.r", i + 1);
-            let r = finite(&key, p.r.ok_or_else(|| bad(key.clone(), "is missing"))?)?;
-            if r < root || r > tip {
-                return Err(bad(
-                    key,
-                    format!("lies outside the blade [{root}, {tip}] m: {r}"),
-                ));
-            }
-            if r <= prev {
-                return Err(bad(
-                    key,
-                    format!("must be greater than the previous station's r = {prev} m, not {r}"),
-                ));
-            }
-            prev = r;
-            rs.push(r);
-        }
-        let mut out = Vec::with_capacity(st.len());
-        for (i, p) in st.iter().enumerate() {
-            let from = if i == 0 {
-                root
-            } else {
-                0.5 * (rs[i - 1] + rs[i])
-            };
-            let to = if i + 1 == st.len() {
-                tip
-            } else {
-                0.5 * (rs[i] + rs[i + 1])
-            };
-            out.push(Segment {
-                from,
-                to,
-                section: section(&format!("structure.station.{}", i + 1), p, moduli)?,
-            });
-        }
-        out
-    };
-    Ok(Span {
-        root,
-        tip,
-        segments,
-    })
-}
+#[cfg(test)]
+mod tests {
+    use super::*;
 
-fn section(
-    key: &str,
-    s: &RawSection,
-    (e_default, g_default): (Option<f64>, Option<f64>),
-) -> Result<Section, Invalid> {
-    let req = |name: &str, v: Option<f64>| -> Result<f64, Invalid> {
-        v.ok_or_else(|| bad(format!("{key}.{name}"), "is missing"))
-    };
-    let mass = positive(
-        &format!("{key}.mass_per_length"),
-        req("mass_per_length", s.mass_per_length)?,
-    )?;
-    let chord = positive(&format!("{key}.chord"), req("chord", s.chord)?)?;
-    let polar = positive(
-        &format!("{key}.polar_inertia"),
-        req("polar_inertia", s.polar_inertia)?,
-    )?;
-    let a = finite(
-        &format!("{key}.elastic_axis"),
-        req("elastic_axis", s.elastic_axis)?,
-    )?;
-    if !(-1.0..=1.0).contains(&a) {
-        return Err(bad(
-            format!("{key}.elastic_axis"),
-            format!("must lie on the chord, in [-1, 1] half-chords, not {a}"),
-        ));
+    pub(super) const WING: &str = "[structure]\nkind = \"wing\"\nlength = 2\n\
+                        [structure.section]\nmass_per_length = 10\nchord = 0.4\n\
+                        cg_offset = 0.02\npolar_inertia = 0.5\nei = 1e4\ngj = 1e3\n\
+                        elastic_axis = -0.2\n";
+
+    pub(super) fn check(text: &str) -> Result<Case, Invalid> {
+        validate(Path::new("t.toml"), toml::from_str(text).expect("raw case"))
     }
-    let b = 0.5 * chord;
-    let (cg_key, cg_offset) = match (s.cg_offset, s.cg_position) {
-        (Some(x), None) => ("cg_offset", finite(&format!("{key}.cg_offset"), x)?),
-        (None, Some(e)) => (
-            "cg_position",
-            b * (finite(&format!("{key}.cg_position"), e)? - a),
-        ),
-        (None, None) => {
-            return Err(bad(
-                format!("{key}.cg_offset"),
-                "is missing (or give cg_position, e in half-chords aft of mid-chord)",
-            ))
-        }
-        (Some(_), Some(_)) => {
-            return Err(bad(
-                format!("{key}.cg_position"),
-                "and cg_offset both given; give one",
-            ))
-        }
-    };
-    // Parallel axes: the inertia about the elastic axis is the inertia about
-    // the centre of gravity, which is positive, plus m x_cg².
-    let least = mass * cg_offset * cg_offset;
-    if polar <= least {
-        return Err(bad(
-            format!("{key}.{cg_key}"),
-            format!(
-                "puts the centre of gravity {cg_offset} m from the elastic axis, so `{key}.polar_inertia` \
-                 (= {polar} kg m) must exceed `{key}.mass_per_length` × cg_offset² = {least} kg m \
-                 (parallel axis theorem); one of the two is wrong"
-            ),
-        ));
+
+    /// `text` with `key = old` (the first one written) replaced by `key = new`.
+    pub(super) fn with(text: &str, old: &str, new: &str) -> String {
+        assert!(text.contains(old), "{old}");
+        text.replacen(old, new, 1)
     }
-    let stiffness = |name: &str,
-                     direct: Option<f64>,
-                     modulus_name: &str,
-                     modulus: Option<f64>,
-                     inertia_name: &str,
-                     inertia: Option<f64>|
-     -> Result<f64, Invalid> {
-        match (direct, inertia) {
-            (Some(v), None) => positive(&format!("{key}.{name}"), v),
-            (None, Some(i)) => {
-                let i = positive(&format!("{key}.{inertia_name}"), i)?;
-                let m = modulus.ok_or_else(|| bad(format!("{key}.{modulus_name}"), format!("is missing (needed with {inertia_name}; it may also be given once in [structure])")))?;
-                Ok(positive(&format!("{key}.{modulus_name}"), m)? * i)
+
+    pub(super) fn err(text: &str) -> (String, String) {
+        check(text).expect_err("invalid case")
+    }
+
+    #[test]
+    fn a_valid_wing_keeps_its_values_and_defaults() {
+        let c = check(WING).unwrap();
+        assert_eq!(c.file, Path::new("t.toml"));
+        assert_eq!(c.title, "untitled case");
+        assert_eq!(c.kind, Kind::Wing);
+        assert_eq!(c.air_density, 1.225);
+        assert_eq!(c.sweep, None);
+        assert_eq!(c.analysis, Analysis::default());
+        assert_eq!(
+            c.expansion,
+            Expansion {
+                method: ExpansionMethod::RayleighRitz,
+                basis: BasisKind::Legendre,
+                bending_terms: 10,
+                torsion_terms: 10,
             }
-            (None, None) => Err(bad(
-                format!("{key}.{name}"),
-                format!("is missing (or give {modulus_name} and {inertia_name})"),
-            )),
-            (Some(_), Some(_)) => Err(bad(
-                format!("{key}.{inertia_name}"),
-                format!("and {name} both given; give one"),
-            )),
+        );
+        assert_eq!((c.span.root, c.span.tip), (0.0, 2.0));
+        let s = c.span.segments[0].section;
+        assert_eq!(
+            (s.mass_per_length, s.cg_offset, s.ei, s.gj, s.elastic_axis),
+            (10.0, 0.02, 1e4, 1e3, -0.2)
+        );
+    }
+
+    #[test]
+    fn rotor_speed_is_read_in_rpm() {
+        let text = with(
+            WING,
+            "kind = \"wing\"\n",
+            "kind = \"rotor\"\nblades = 3\nrotor_speed_rpm = 300\n",
+        );
+        let Kind::Rotor {
+            flap,
+            blades,
+            rotor_speed,
+        } = check(&text).unwrap().kind
+        else {
+            panic!("a rotor");
+        };
+        assert_eq!((flap, blades), (FlapRoot::Hinged, 3));
+        assert!((rotor_speed - 10.0 * std::f64::consts::PI).abs() < 1e-12);
+    }
+
+    #[test]
+    fn errors_name_the_key_and_the_value() {
+        for (old, new, key, msg) in [
+            (
+                "length = 2",
+                "length = -2",
+                "structure.length",
+                "must be a positive number, not -2",
+            ),
+            (
+                "kind = \"wing\"",
+                "kind = \"glider\"",
+                "structure.kind",
+                "must be \"wing\" or \"rotor\", not \"glider\"",
+            ),
+            (
+                "elastic_axis = -0.2",
+                "elastic_axis = 1.5",
+                "structure.section.elastic_axis",
+                "must lie on the chord, in [-1, 1] half-chords, not 1.5",
+            ),
+            (
+                "chord = 0.4",
+                "chord = nan",
+                "structure.section.chord",
+                "must be a positive number, not NaN",
+            ),
+            (
+                "length = 2",
+                "length = 2\nblades = 2",
+                "structure.blades",
+                "applies to a rotor only (structure.kind = \"rotor\")",
+            ),
+            (
+                "mass_per_length = 10\n",
+                "",
+                "structure.section.mass_per_length",
+                "is missing",
+            ),
+        ] {
+            assert_eq!(
+                err(&with(WING, old, new)),
+                (key.to_string(), msg.to_string()),
+                "{new}"
+            );
         }
-    };
-    let ei = stiffness(
-        "ei",
-        s.ei,
-        "e_modulus",
-        s.e_modulus.or(e_default),
-        "i_zz",
-        s.i_zz,
-    )?;
-    let gj = stiffness("gj", s.gj, "g_modulus", s.g_modulus.or(g_default), "j", s.j)?;
-    Ok(Section {
-        mass_per_length: mass,
-        chord,
-        cg_offset,
-        polar_inertia: polar,
-        ei,
-        gj,
-        elastic_axis: a,
-    })
+        for (extra, key, msg) in [
+            (
+                "[expansion]\nbending_terms = 0\n",
+                "expansion.bending_terms",
+                format!(
+                    "must be a whole number from 1 to {MAX_TERMS} for this expansion method, not 0"
+                ),
+            ),
+            (
+                "[air]\ndensity = 0\n",
+                "air.density",
+                "must be a positive number, not 0".to_string(),
+            ),
+            (
+                "[analysis]\nharmonics = 1\n",
+                "analysis.order",
+                "is missing: analysis.harmonics and analysis.order go together".to_string(),
+            ),
+            (
+                "[sweep]\nvariable = \"airspeed\"\nfrom = 10\nto = 5\npoints = 3\n",
+                "sweep.to",
+                "must be greater than sweep.from = 10, not 5".to_string(),
+            ),
+            (
+                "[sweep]\nvariable = \"rotor_speed\"\nfrom = 0\nto = 5\npoints = 3\n",
+                "sweep.variable",
+                "a wing sweeps \"airspeed\"".to_string(),
+            ),
+        ] {
+            assert_eq!(
+                err(&format!("{WING}{extra}")),
+                (key.to_string(), msg),
+                "{extra}"
+            );
+        }
+    }
 }
