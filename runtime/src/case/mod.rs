@@ -14,6 +14,7 @@ mod validate;
 
 pub use locate::locate_line;
 pub use overrides::{check_numeric_key, parse_value, Override};
+pub(crate) use raw::RawCase;
 
 use crate::error::InputError;
 use crate::section::Span;

@@ -1,12 +1,24 @@
 //! The raw case schema: the TOML keys as serde reads them, before any
-//! value is checked.
+//! value is checked, and (derived from the same types) the JSON Schema of
+//! `aeroflutter schema`: descriptions from the doc comments, and the bounds
+//! the reader enforces on single keys.
 
-use super::{bad, first_line, Invalid};
+use super::{bad, first_line, Invalid, MAX_TERMS};
+use crate::flutter::Method;
+use schemars::{JsonSchema, Schema};
 use serde::Deserialize;
 
-#[derive(Deserialize)]
+/// A flutter case of a fixed wing or a rotor blade (TOML). SI units unless a
+/// key's name says otherwise. Written by `aeroflutter schema`; the reader
+/// (aeroflutter) also checks the rules that span several keys.
+#[derive(Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
-pub(super) struct RawCase {
+#[schemars(
+    title = "aeroflutter case file",
+    extend("$id" = "urn:aeroflutter:case-schema")
+)]
+pub(crate) struct RawCase {
+    /// A name for reports and plots; default "untitled case".
     pub(super) title: Option<String>,
     pub(super) structure: RawStructure,
     pub(super) expansion: Option<RawExpansion>,
@@ -15,79 +27,206 @@ pub(super) struct RawCase {
     pub(super) sweep: Option<RawSweep>,
 }
 
-#[derive(Deserialize)]
+/// The beam. Give exactly one of section, segment and station.
+#[derive(Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
+#[schemars(rename = "Structure")]
 pub(super) struct RawStructure {
+    /// "wing": a cantilevered fixed wing | "rotor": a rotating blade.
+    #[schemars(extend("enum" = ["wing", "rotor"]))]
     pub(super) kind: String,
+    /// Semi-span of a wing or tip radius R of a rotor, m (> 0).
+    #[schemars(extend("exclusiveMinimum" = 0))]
     pub(super) length: f64,
+    /// Radius of the hinge or clamp, m, in [0, length); default 0.
+    #[schemars(range(min = 0))]
     pub(super) root: Option<f64>,
+    /// Rotor only. "hinged" (default): flap hinge at the root, W = x, x², …
+    /// (eq. 4-5) | "clamped": cantilevered, W = x², x³, ….
+    #[schemars(extend("enum" = ["hinged", "clamped"]))]
     pub(super) flap: Option<String>,
+    /// Rotor only, required there: number of blades.
+    #[schemars(range(min = 1, max = 64))]
     pub(super) blades: Option<i64>,
+    /// Rotor only, required there: nominal rotor speed Ω0, rpm (> 0).
+    #[schemars(extend("exclusiveMinimum" = 0))]
     pub(super) rotor_speed_rpm: Option<f64>,
+    /// Young's modulus E, Pa, for sections that give i_zz.
+    #[schemars(extend("exclusiveMinimum" = 0))]
     pub(super) e_modulus: Option<f64>,
+    /// Shear modulus G, Pa, for sections that give j.
+    #[schemars(extend("exclusiveMinimum" = 0))]
     pub(super) g_modulus: Option<f64>,
+    /// One uniform section over the whole span.
     pub(super) section: Option<RawSection>,
+    /// [[structure.segment]]: piecewise-constant properties (as Table 5.7) on
+    /// [from, to] m; segments follow each other from structure.root to
+    /// structure.length without gap or overlap.
+    #[schemars(length(min = 1))]
     pub(super) segment: Option<Vec<RawSection>>,
+    /// [[structure.station]]: properties at radial points (as Table 5.5); each
+    /// holds from the midpoint with the previous station to the midpoint with
+    /// the next (the first from the root, the last to the tip).
+    #[schemars(length(min = 1))]
     pub(super) station: Option<Vec<RawSection>>,
 }
 
 /// The keys of [structure.section], [[structure.segment]] (with `from`, `to`)
 /// and [[structure.station]] (with `r`).
-#[derive(Deserialize, Default, Clone)]
+#[derive(Deserialize, JsonSchema, Default, Clone)]
 #[serde(deny_unknown_fields)]
+#[schemars(rename = "Section")]
 pub(super) struct RawSection {
+    /// Segments only, required there: start of the segment, m.
     pub(super) from: Option<f64>,
+    /// Segments only, required there: end of the segment, m (> from).
     pub(super) to: Option<f64>,
+    /// Stations only, required there: radius of the station, m, in [root,
+    /// length], increasing from station to station.
     pub(super) r: Option<f64>,
+    /// Mass per unit length, kg/m (> 0).
+    #[schemars(required, extend("exclusiveMinimum" = 0))]
     pub(super) mass_per_length: Option<f64>,
+    /// Chord c = 2b, m (> 0).
+    #[schemars(required, extend("exclusiveMinimum" = 0))]
     pub(super) chord: Option<f64>,
+    /// Centre of gravity aft of the elastic axis x_cg, m (negative: ahead).
+    /// Give this or cg_position.
     pub(super) cg_offset: Option<f64>,
+    /// Centre of gravity e, half-chords aft of mid-chord; x_cg = b (e − a).
+    /// Give this or cg_offset.
     pub(super) cg_position: Option<f64>,
+    /// Mass moment of inertia in pitch about the elastic axis per unit
+    /// length, kg m (> 0).
+    #[schemars(required, extend("exclusiveMinimum" = 0))]
     pub(super) polar_inertia: Option<f64>,
+    /// Flap bending stiffness EI, N m² (> 0). Give this or i_zz with e_modulus.
+    #[schemars(extend("exclusiveMinimum" = 0))]
     pub(super) ei: Option<f64>,
+    /// Torsional stiffness GJ, N m² (> 0). Give this or j with g_modulus.
+    #[schemars(extend("exclusiveMinimum" = 0))]
     pub(super) gj: Option<f64>,
+    /// Young's modulus E, Pa, for i_zz (overrides structure.e_modulus).
+    #[schemars(extend("exclusiveMinimum" = 0))]
     pub(super) e_modulus: Option<f64>,
+    /// Area moment of inertia for flap bending, m⁴; EI = E · i_zz.
+    #[schemars(extend("exclusiveMinimum" = 0))]
     pub(super) i_zz: Option<f64>,
+    /// Shear modulus G, Pa, for j (overrides structure.g_modulus).
+    #[schemars(extend("exclusiveMinimum" = 0))]
     pub(super) g_modulus: Option<f64>,
+    /// Torsion constant J, m⁴; GJ = G · j.
+    #[schemars(extend("exclusiveMinimum" = 0))]
     pub(super) j: Option<f64>,
+    /// Elastic axis a, half-chords aft of mid-chord, in [−1, 1] (−1 leading
+    /// edge, 1 trailing edge).
+    #[schemars(required, range(min = -1, max = 1))]
     pub(super) elastic_axis: Option<f64>,
 }
 
-#[derive(Deserialize)]
+/// The assumed-mode expansion of the beam.
+#[derive(Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
+#[schemars(rename = "Expansion")]
 pub(super) struct RawExpansion {
+    /// "rayleigh-ritz" (default): polynomial assumed modes, any section |
+    /// "galerkin": Duncan polynomials (eqs. 2-2..2-5), up to 2 + 2 terms,
+    /// uniform section only.
+    #[schemars(extend("enum" = ["rayleigh-ritz", "galerkin"]))]
     pub(super) method: Option<String>,
+    /// "legendre" (default): x^p × shifted Legendre, well conditioned |
+    /// "monomial": the theory's powers of x, the same space, ill-conditioned
+    /// beyond about 10 terms.
+    #[schemars(extend("enum" = ["legendre", "monomial"]))]
     pub(super) basis: Option<String>,
+    /// Number of bending (flap) shape functions; default 10 (Rayleigh–Ritz,
+    /// up to the maximum), at most 2 for Galerkin.
+    #[schemars(range(min = 1, max = MAX_TERMS))]
     pub(super) bending_terms: Option<i64>,
+    /// Number of torsion shape functions; default 10 (Rayleigh–Ritz, up to
+    /// the maximum), at most 2 for Galerkin.
+    #[schemars(range(min = 1, max = MAX_TERMS))]
     pub(super) torsion_terms: Option<i64>,
 }
 
-#[derive(Deserialize)]
+/// The air.
+#[derive(Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
+#[schemars(rename = "Air")]
 pub(super) struct RawAir {
+    /// Air density ρ, kg/m³ (> 0); the table is optional, default 1.225.
+    #[schemars(extend("exclusiveMinimum" = 0))]
     pub(super) density: f64,
 }
 
-#[derive(Deserialize)]
+/// Settings of the flutter analysis; each method reads the ones it needs.
+#[derive(Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
+#[schemars(rename = "Analysis")]
 pub(super) struct RawAnalysis {
+    /// Flutter method (default "theodorsen-k"; --method overrides).
+    #[schemars(transform = analysis_method)]
     pub(super) method: Option<String>,
+    /// Inflow states (--states overrides): peters-he-p a Table 3.1 total 1,
+    /// 3, 6, 10, 15, 21, 28, … (default 21); peters-2d-p 1 to 15 (default 8).
+    #[schemars(range(min = 1))]
     pub(super) states: Option<i64>,
+    /// Peters–He by harmonics × order (Table 3.1): the highest harmonic r;
+    /// goes with analysis.order; --states overrides.
+    #[schemars(range(min = 0))]
     pub(super) harmonics: Option<i64>,
+    /// Peters–He by harmonics × order (Table 3.1): the highest polynomial
+    /// order j − 1; goes with analysis.harmonics.
+    #[schemars(range(min = 0, max = kernels::peters_he::MAX_ORDER))]
     pub(super) order: Option<i64>,
+    /// Aspect ratio for the 3-D lift-slope correction of eq. 2-15 (wagner-p;
+    /// off when absent). A cantilevered semi-span L: 2L/c.
+    #[schemars(extend("exclusiveMinimum" = 0))]
     pub(super) aspect_ratio: Option<f64>,
+    /// Rotor: inflow ratio λ_i = v_i/(ΩR), default 0: Loewy's wake spacing h
+    /// (eq. 2-10) and the inflow models' through-flow.
     pub(super) inflow_ratio: Option<f64>,
+    /// Rotor: Loewy's frequency ratio m = ω/(QΩ) held fixed (> 0); absent: m
+    /// from each root's frequency.
+    #[schemars(extend("exclusiveMinimum" = 0))]
     pub(super) frequency_ratio: Option<f64>,
+    /// Rotor: forward speed U∞, m/s, when the sweep is over rotor speed;
+    /// default 0.
     pub(super) forward_speed: Option<f64>,
 }
 
-#[derive(Deserialize)]
+/// The flutter sweep, evenly spaced; flutter points are refined between the
+/// points.
+#[derive(Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
+#[schemars(rename = "Sweep")]
 pub(super) struct RawSweep {
+    /// "airspeed" (m/s, a wing) | "rotor_speed" (rpm, a rotor) |
+    /// "forward_speed" (m/s, a rotor at its nominal speed).
+    #[schemars(extend("enum" = ["airspeed", "rotor_speed", "forward_speed"]))]
     pub(super) variable: String,
+    /// First value, in the variable's unit (m/s or rpm); ≥ 0 except for
+    /// forward_speed.
     pub(super) from: f64,
+    /// Last value, in the variable's unit (> from).
     pub(super) to: f64,
+    /// Number of sweep points.
+    #[schemars(range(min = 2, max = 100_000))]
     pub(super) points: i64,
+}
+
+/// The schema of `analysis.method`: the methods and what each is.
+fn analysis_method(schema: &mut Schema) {
+    let names: Vec<&str> = Method::ALL.iter().map(|m| m.name()).collect();
+    let list = Method::ALL
+        .iter()
+        .map(|m| format!("\"{}\": {}", m.name(), m.summary()))
+        .collect::<Vec<_>>()
+        .join("; ");
+    let description =
+        format!("Flutter method (default \"theodorsen-k\"; --method overrides). {list}.");
+    schema.insert("enum".into(), names.into());
+    schema.insert("description".into(), description.into());
 }
 
 /// Reads the typed raw case from the TOML table; an error gives the dotted
