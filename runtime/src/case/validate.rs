@@ -1,0 +1,442 @@
+//! Validation: the raw case → a validated [`Case`], with unit conversions
+//! (rpm → rad/s here; E × I → EI and cg_position → cg_offset in [`span`]).
+
+use super::raw::RawCase;
+use super::{
+    bad, Analysis, BasisKind, Case, Expansion, ExpansionMethod, FlapRoot, Invalid, Kind, Sweep,
+    SweepVariable, MAX_TERMS,
+};
+use std::path::Path;
+
+mod span;
+
+fn positive(key: &str, v: f64) -> Result<f64, Invalid> {
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(bad(key, format!("must be a positive number, not {v}")))
+    }
+}
+
+fn finite(key: &str, v: f64) -> Result<f64, Invalid> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(bad(key, format!("must be a finite number, not {v}")))
+    }
+}
+
+pub(super) fn validate(path: &Path, raw: RawCase) -> Result<Case, Invalid> {
+    let s = &raw.structure;
+    let length = positive("structure.length", s.length)?;
+    let root = finite("structure.root", s.root.unwrap_or(0.0))?;
+    if root < 0.0 || root >= length {
+        return Err(bad(
+            "structure.root",
+            format!("must lie in [0, length = {length}) m, not {root}"),
+        ));
+    }
+    let kind = match s.kind.as_str() {
+        "wing" => {
+            for (k, present) in [
+                ("structure.flap", s.flap.is_some()),
+                ("structure.blades", s.blades.is_some()),
+                ("structure.rotor_speed_rpm", s.rotor_speed_rpm.is_some()),
+            ] {
+                if present {
+                    return Err(bad(
+                        k,
+                        "applies to a rotor only (structure.kind = \"rotor\")",
+                    ));
+                }
+            }
+            Kind::Wing
+        }
+        "rotor" => {
+            let flap = match s.flap.as_deref().unwrap_or("hinged") {
+                "hinged" => FlapRoot::Hinged,
+                "clamped" => FlapRoot::Clamped,
+                other => {
+                    return Err(bad(
+                        "structure.flap",
+                        format!("must be \"hinged\" or \"clamped\", not \"{other}\""),
+                    ))
+                }
+            };
+            let blades = s.blades.ok_or_else(|| {
+                bad(
+                    "structure.blades",
+                    "is required for a rotor (the number of blades)",
+                )
+            })?;
+            if !(1..=64).contains(&blades) {
+                return Err(bad(
+                    "structure.blades",
+                    format!("must be a whole number from 1 to 64, not {blades}"),
+                ));
+            }
+            let rpm = s.rotor_speed_rpm.ok_or_else(|| {
+                bad(
+                    "structure.rotor_speed_rpm",
+                    "is required for a rotor (the nominal rotor speed)",
+                )
+            })?;
+            let rpm = positive("structure.rotor_speed_rpm", rpm)?;
+            Kind::Rotor {
+                flap,
+                blades: blades as u32,
+                rotor_speed: crate::model::rpm_to_rad_s(rpm),
+            }
+        }
+        other => {
+            return Err(bad(
+                "structure.kind",
+                format!("must be \"wing\" or \"rotor\", not \"{other}\""),
+            ))
+        }
+    };
+    let span = span::validate_span(s, root, length)?;
+
+    let e = raw.expansion.as_ref();
+    let method = match e
+        .and_then(|e| e.method.as_deref())
+        .unwrap_or("rayleigh-ritz")
+    {
+        "rayleigh-ritz" => ExpansionMethod::RayleighRitz,
+        "galerkin" => ExpansionMethod::Galerkin,
+        other => {
+            return Err(bad(
+                "expansion.method",
+                format!("must be \"rayleigh-ritz\" or \"galerkin\", not \"{other}\""),
+            ))
+        }
+    };
+    let basis = match e.and_then(|e| e.basis.as_deref()).unwrap_or("legendre") {
+        "monomial" => BasisKind::Monomial,
+        "legendre" => BasisKind::Legendre,
+        other => {
+            return Err(bad(
+                "expansion.basis",
+                format!("must be \"monomial\" or \"legendre\", not \"{other}\""),
+            ))
+        }
+    };
+    let (max, default) = match method {
+        ExpansionMethod::RayleighRitz => (MAX_TERMS, 10),
+        ExpansionMethod::Galerkin => (2, 2),
+    };
+    let terms = |key: &str, v: Option<i64>| -> Result<usize, Invalid> {
+        let v = v.unwrap_or(default);
+        if v < 1 || v as usize > max {
+            Err(bad(
+                key,
+                format!(
+                    "must be a whole number from 1 to {max} for this expansion method, not {v}"
+                ),
+            ))
+        } else {
+            Ok(v as usize)
+        }
+    };
+    let expansion = Expansion {
+        method,
+        basis,
+        bending_terms: terms("expansion.bending_terms", e.and_then(|e| e.bending_terms))?,
+        torsion_terms: terms("expansion.torsion_terms", e.and_then(|e| e.torsion_terms))?,
+    };
+    if method == ExpansionMethod::Galerkin && span.segments.len() > 1 {
+        return Err(bad(
+            "expansion.method",
+            "\"galerkin\" uses the Newtonian form with EI W'''' and GJ Θ'', which needs a uniform section ([structure.section]); use \"rayleigh-ritz\" for segments or stations",
+        ));
+    }
+
+    let air_density = match &raw.air {
+        Some(a) => positive("air.density", a.density)?,
+        None => 1.225,
+    };
+
+    let analysis = match raw.analysis {
+        None => Analysis::default(),
+        Some(a) => {
+            let states = match a.states {
+                None => None,
+                Some(n) if n >= 1 => Some(n as usize),
+                Some(n) => {
+                    return Err(bad(
+                        "analysis.states",
+                        format!("must be a positive whole number, not {n}"),
+                    ))
+                }
+            };
+            let (harmonics, order) = match (a.harmonics, a.order) {
+                (None, None) => (None, None),
+                (Some(h), Some(o)) => {
+                    let max = i64::from(kernels::peters_he::MAX_ORDER);
+                    if !(0..=max).contains(&o) {
+                        return Err(bad(
+                            "analysis.order",
+                            format!("must be a whole number from 0 to {max}, not {o}"),
+                        ));
+                    }
+                    if !(0..=o).contains(&h) {
+                        return Err(bad("analysis.harmonics", format!("must be a whole number from 0 to analysis.order = {o} (Table 3.1), not {h}")));
+                    }
+                    (Some(h as u32), Some(o as u32))
+                }
+                (Some(_), None) => {
+                    return Err(bad(
+                        "analysis.order",
+                        "is missing: analysis.harmonics and analysis.order go together",
+                    ))
+                }
+                (None, Some(_)) => {
+                    return Err(bad(
+                        "analysis.harmonics",
+                        "is missing: analysis.harmonics and analysis.order go together",
+                    ))
+                }
+            };
+            if let Some(v) = a.aspect_ratio {
+                positive("analysis.aspect_ratio", v)?;
+            }
+            if let Some(v) = a.inflow_ratio {
+                finite("analysis.inflow_ratio", v)?;
+            }
+            if let Some(v) = a.frequency_ratio {
+                positive("analysis.frequency_ratio", v)?;
+            }
+            if let Some(v) = a.forward_speed {
+                finite("analysis.forward_speed", v)?;
+            }
+            Analysis {
+                method: a.method,
+                states,
+                harmonics,
+                order,
+                aspect_ratio: a.aspect_ratio,
+                inflow_ratio: a.inflow_ratio,
+                frequency_ratio: a.frequency_ratio,
+                forward_speed: a.forward_speed,
+            }
+        }
+    };
+
+    let sweep = match raw.sweep {
+        None => None,
+        Some(w) => {
+            let variable = match w.variable.as_str() {
+                "airspeed" => SweepVariable::Airspeed,
+                "rotor_speed" => SweepVariable::RotorSpeed,
+                "forward_speed" => SweepVariable::ForwardSpeed,
+                other => {
+                    return Err(bad(
+                        "sweep.variable",
+                        format!("must be \"airspeed\", \"rotor_speed\" or \"forward_speed\", not \"{other}\""),
+                    ))
+                }
+            };
+            let from = finite("sweep.from", w.from)?;
+            let to = finite("sweep.to", w.to)?;
+            if to <= from {
+                return Err(bad(
+                    "sweep.to",
+                    format!("must be greater than sweep.from = {from}, not {to}"),
+                ));
+            }
+            if variable != SweepVariable::ForwardSpeed && from < 0.0 {
+                return Err(bad(
+                    "sweep.from",
+                    format!("must not be negative, not {from}"),
+                ));
+            }
+            if !(2..=100_000).contains(&w.points) {
+                return Err(bad(
+                    "sweep.points",
+                    format!("must be a whole number from 2 to 100000, not {}", w.points),
+                ));
+            }
+            match (variable, kind) {
+                (SweepVariable::Airspeed, Kind::Rotor { .. }) => {
+                    return Err(bad(
+                        "sweep.variable",
+                        "a rotor sweeps \"rotor_speed\" or \"forward_speed\"",
+                    ))
+                }
+                (SweepVariable::RotorSpeed | SweepVariable::ForwardSpeed, Kind::Wing) => {
+                    return Err(bad("sweep.variable", "a wing sweeps \"airspeed\""))
+                }
+                _ => {}
+            }
+            Some(Sweep {
+                variable,
+                from,
+                to,
+                points: w.points as usize,
+            })
+        }
+    };
+
+    Ok(Case {
+        file: path.to_path_buf(),
+        title: raw.title.unwrap_or_else(|| "untitled case".to_string()),
+        kind,
+        span,
+        expansion,
+        air_density,
+        analysis,
+        sweep,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    pub(super) const WING: &str = "[structure]\nkind = \"wing\"\nlength = 2\n\
+                        [structure.section]\nmass_per_length = 10\nchord = 0.4\n\
+                        cg_offset = 0.02\npolar_inertia = 0.5\nei = 1e4\ngj = 1e3\n\
+                        elastic_axis = -0.2\n";
+
+    pub(super) fn check(text: &str) -> Result<Case, Invalid> {
+        validate(Path::new("t.toml"), toml::from_str(text).expect("raw case"))
+    }
+
+    /// `text` with `key = old` (the first one written) replaced by `key = new`.
+    pub(super) fn with(text: &str, old: &str, new: &str) -> String {
+        assert!(text.contains(old), "{old}");
+        text.replacen(old, new, 1)
+    }
+
+    pub(super) fn err(text: &str) -> (String, String) {
+        check(text).expect_err("invalid case")
+    }
+
+    #[test]
+    fn a_valid_wing_keeps_its_values_and_defaults() {
+        let c = check(WING).unwrap();
+        assert_eq!(c.file, Path::new("t.toml"));
+        assert_eq!(c.title, "untitled case");
+        assert_eq!(c.kind, Kind::Wing);
+        assert_eq!(c.air_density, 1.225);
+        assert_eq!(c.sweep, None);
+        assert_eq!(c.analysis, Analysis::default());
+        assert_eq!(
+            c.expansion,
+            Expansion {
+                method: ExpansionMethod::RayleighRitz,
+                basis: BasisKind::Legendre,
+                bending_terms: 10,
+                torsion_terms: 10,
+            }
+        );
+        assert_eq!((c.span.root, c.span.tip), (0.0, 2.0));
+        let s = c.span.segments[0].section;
+        assert_eq!(
+            (s.mass_per_length, s.cg_offset, s.ei, s.gj, s.elastic_axis),
+            (10.0, 0.02, 1e4, 1e3, -0.2)
+        );
+    }
+
+    #[test]
+    fn rotor_speed_is_read_in_rpm() {
+        let text = with(
+            WING,
+            "kind = \"wing\"\n",
+            "kind = \"rotor\"\nblades = 3\nrotor_speed_rpm = 300\n",
+        );
+        let Kind::Rotor {
+            flap,
+            blades,
+            rotor_speed,
+        } = check(&text).unwrap().kind
+        else {
+            panic!("a rotor");
+        };
+        assert_eq!((flap, blades), (FlapRoot::Hinged, 3));
+        assert!((rotor_speed - 10.0 * std::f64::consts::PI).abs() < 1e-12);
+    }
+
+    #[test]
+    fn errors_name_the_key_and_the_value() {
+        for (old, new, key, msg) in [
+            (
+                "length = 2",
+                "length = -2",
+                "structure.length",
+                "must be a positive number, not -2",
+            ),
+            (
+                "kind = \"wing\"",
+                "kind = \"glider\"",
+                "structure.kind",
+                "must be \"wing\" or \"rotor\", not \"glider\"",
+            ),
+            (
+                "elastic_axis = -0.2",
+                "elastic_axis = 1.5",
+                "structure.section.elastic_axis",
+                "must lie on the chord, in [-1, 1] half-chords, not 1.5",
+            ),
+            (
+                "chord = 0.4",
+                "chord = nan",
+                "structure.section.chord",
+                "must be a positive number, not NaN",
+            ),
+            (
+                "length = 2",
+                "length = 2\nblades = 2",
+                "structure.blades",
+                "applies to a rotor only (structure.kind = \"rotor\")",
+            ),
+            (
+                "mass_per_length = 10\n",
+                "",
+                "structure.section.mass_per_length",
+                "is missing",
+            ),
+        ] {
+            assert_eq!(
+                err(&with(WING, old, new)),
+                (key.to_string(), msg.to_string()),
+                "{new}"
+            );
+        }
+        for (extra, key, msg) in [
+            (
+                "[expansion]\nbending_terms = 0\n",
+                "expansion.bending_terms",
+                format!(
+                    "must be a whole number from 1 to {MAX_TERMS} for this expansion method, not 0"
+                ),
+            ),
+            (
+                "[air]\ndensity = 0\n",
+                "air.density",
+                "must be a positive number, not 0".to_string(),
+            ),
+            (
+                "[analysis]\nharmonics = 1\n",
+                "analysis.order",
+                "is missing: analysis.harmonics and analysis.order go together".to_string(),
+            ),
+            (
+                "[sweep]\nvariable = \"airspeed\"\nfrom = 10\nto = 5\npoints = 3\n",
+                "sweep.to",
+                "must be greater than sweep.from = 10, not 5".to_string(),
+            ),
+            (
+                "[sweep]\nvariable = \"rotor_speed\"\nfrom = 0\nto = 5\npoints = 3\n",
+                "sweep.variable",
+                "a wing sweeps \"airspeed\"".to_string(),
+            ),
+        ] {
+            assert_eq!(
+                err(&format!("{WING}{extra}")),
+                (key.to_string(), msg),
+                "{extra}"
+            );
+        }
+    }
+}
