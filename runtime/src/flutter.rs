@@ -440,11 +440,14 @@ pub fn analyse(
         }
     });
     warnings.extend(found);
-    let (divergence, failed) = divergence(&*static_stiffness, sweep.from, sweep.to, sweep.points);
-    warnings.extend(
-        failure_summary(&failed, sweep.points, &|u| format!("{u:.2} m/s"))
-            .map(|w| format!("divergence scan: {w}")),
+    let (divergence, failed) = divergence(
+        &*static_stiffness,
+        sweep.from,
+        sweep.to,
+        sweep.points,
+        &|u| format!("{u:.2} m/s"),
     );
+    warnings.extend(failed);
     Ok(FlutterAnalysis {
         method,
         variable: sweep.variable,
@@ -473,14 +476,15 @@ fn above_zero(from: f64, to: f64) -> f64 {
 /// singular, i.e. where a real root of the aeroelastic system crosses zero.
 /// The count of negative real eigenvalues of the static stiffness is scanned
 /// over the whole sweep and every increase is bisected to 1e-9 relative (two
-/// in one step are found one by one). Points whose solve fails are skipped
-/// and returned with the reason.
+/// in one step are found one by one). Points whose solve fails are skipped;
+/// the warning on them (if any) is returned, `describe` naming a point.
 pub(crate) fn divergence(
     static_stiffness: &dyn Fn(f64) -> Result<Mat<f64>, AnalysisError>,
     from: f64,
     to: f64,
     points: usize,
-) -> (Vec<DivergencePoint>, Vec<(f64, String)>) {
+    describe: &dyn Fn(f64) -> String,
+) -> (Vec<DivergencePoint>, Option<String>) {
     let negatives = |u: f64| -> Result<usize, AnalysisError> {
         let s = static_stiffness(u)?;
         let e = linalg::eig_real(s.as_ref()).map_err(|e| {
@@ -509,7 +513,9 @@ pub(crate) fn divergence(
             Err(e) => failed.push((u, e.0)),
         }
     }
-    (out, failed)
+    let warning =
+        failure_summary(&failed, points, describe).map(|w| format!("divergence scan: {w}"));
+    (out, warning)
 }
 
 /// Every increase of the negative-eigenvalue count between `a` and `b`,

@@ -24,7 +24,7 @@ use crate::aero::{dynamic_inflow, peters_2d, strip, wagner};
 use crate::case::{Case, Kind, Sweep, SweepVariable};
 use crate::error::{AnalysisError, Error, InputError};
 use crate::flutter::{
-    conclude, divergence, failure_summary, linspace, reference_half_chord, FlutterAnalysis, Method,
+    conclude, divergence, linspace, reference_half_chord, FlutterAnalysis, Method,
     PETERS_2D_DEFAULT_STATES, TRACKED_MODES,
 };
 use crate::model::{rad_s_to_rpm, rpm_to_rad_s, Model};
@@ -208,13 +208,8 @@ impl RootSolver for HarmonicRotor<'_> {
         self.at(parameter, |s| s.roots(parameter, hint))
     }
 
-    fn root_of(
-        &self,
-        parameter: f64,
-        target: &Candidate,
-        hint: Option<&[Option<Root>]>,
-    ) -> Result<Option<Root>, AnalysisError> {
-        self.at(parameter, |s| s.root_of(parameter, target, hint))
+    fn root_of(&self, parameter: f64, target: &Candidate) -> Result<Option<Root>, AnalysisError> {
+        self.at(parameter, |s| s.root_of(parameter, target))
     }
 }
 
@@ -251,13 +246,8 @@ impl RootSolver for Reduced<'_> {
         Ok(roots)
     }
 
-    fn root_of(
-        &self,
-        parameter: f64,
-        target: &Candidate,
-        hint: Option<&[Option<Root>]>,
-    ) -> Result<Option<Root>, AnalysisError> {
-        let mut root = self.inner.root_of(parameter, target, hint)?;
+    fn root_of(&self, parameter: f64, target: &Candidate) -> Result<Option<Root>, AnalysisError> {
+        let mut root = self.inner.root_of(parameter, target)?;
         if let Some(r) = &mut root {
             self.reduce(parameter, r);
         }
@@ -549,11 +539,10 @@ pub fn analyse(
             _ => Ok(model.structure(operating.at(p).0).stiffness),
         }
     };
-    let (divergence, failed) = divergence(&static_stiffness, from, to, sweep.points);
-    warnings.extend(
-        failure_summary(&failed, sweep.points, &|p| describe(operating, p))
-            .map(|w| format!("divergence scan: {w}")),
-    );
+    let (divergence, failed) = divergence(&static_stiffness, from, to, sweep.points, &|p| {
+        describe(operating, p)
+    });
+    warnings.extend(failed);
     Ok(FlutterAnalysis {
         method,
         variable: sweep.variable,

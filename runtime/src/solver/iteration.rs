@@ -47,10 +47,11 @@ pub fn iterate(
     settings: Iteration,
 ) -> Result<Vec<Root>, AnalysisError> {
     let modes = start.shapes.len();
+    let targets: Vec<Candidate> = (0..modes).map(|j| start.target(j, hint)).collect();
     // Converged roots, each with its frequency rank.
     let mut roots: Vec<(Root, usize)> = Vec::with_capacity(modes);
     let mut newly_lost = false;
-    for j in 0..modes {
+    for (j, target) in targets.iter().enumerate() {
         // A mode lost at the previous point (overdamped, say) gets a short
         // retry from its natural mode.
         let was_lost = hint.is_some_and(|h| h.get(j).is_some_and(Option::is_none));
@@ -62,7 +63,7 @@ pub fn iterate(
         } else {
             settings
         };
-        match continue_mode(problem, parameter, start.target(j, hint), budget)? {
+        match continue_mode(problem, parameter, target.clone(), budget)? {
             Some(r) => roots.push(r),
             // One lost here may have been taken by a neighbour, which the
             // ranks sort out.
@@ -84,8 +85,9 @@ pub fn iterate(
     }
     // Two modes met on one root, or one was lost: solve the ranks that no
     // distinct root holds.
-    let mut guesses: Vec<f64> = (0..modes)
-        .map(|j| start.target(j, hint).frequency)
+    let mut guesses: Vec<f64> = targets
+        .iter()
+        .map(|t| t.frequency)
         .filter(|w| w.is_finite() && *w > 0.0)
         .collect();
     guesses.sort_by(f64::total_cmp);

@@ -65,14 +65,10 @@ pub trait RootSolver: Sync {
         false
     }
     /// The root at P that continues `target` alone (refinement follows one
-    /// mode); solvers that iterate per mode iterate only this one.
-    fn root_of(
-        &self,
-        parameter: f64,
-        target: &Candidate,
-        hint: Option<&[Option<Root>]>,
-    ) -> Result<Option<Root>, AnalysisError> {
-        Ok(continuation(target, &self.roots(parameter, hint)?))
+    /// mode). Solvers that need a hint iterate per mode and override this to
+    /// iterate only that one.
+    fn root_of(&self, parameter: f64, target: &Candidate) -> Result<Option<Root>, AnalysisError> {
+        Ok(continuation(target, &self.roots(parameter, None)?))
     }
 }
 

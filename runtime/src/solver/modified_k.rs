@@ -94,12 +94,7 @@ impl RootSolver for ModifiedK<'_> {
         iterate(self, parameter, self.start, hint, SETTINGS)
     }
 
-    fn root_of(
-        &self,
-        parameter: f64,
-        target: &Candidate,
-        _hint: Option<&[Option<Root>]>,
-    ) -> Result<Option<Root>, AnalysisError> {
+    fn root_of(&self, parameter: f64, target: &Candidate) -> Result<Option<Root>, AnalysisError> {
         iterate_one(self, parameter, target, SETTINGS)
     }
 }

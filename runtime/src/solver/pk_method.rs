@@ -64,12 +64,7 @@ impl RootSolver for PkMethod<'_> {
         iterate(self, speed, self.start, hint, SETTINGS)
     }
 
-    fn root_of(
-        &self,
-        speed: f64,
-        target: &Candidate,
-        _hint: Option<&[Option<Root>]>,
-    ) -> Result<Option<Root>, AnalysisError> {
+    fn root_of(&self, speed: f64, target: &Candidate) -> Result<Option<Root>, AnalysisError> {
         iterate_one(self, speed, target, SETTINGS)
     }
 }

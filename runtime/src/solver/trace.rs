@@ -135,13 +135,11 @@ const JUMP: f64 = 1e-3;
 const CHUNK: usize = 256;
 
 /// A zero crossing of one mode's damping between two accepted sweep points,
-/// kept with the shapes and the roots of every mode at its lower end (the
-/// hint of the refinement).
+/// kept with the roots' shapes, which refinement continues.
 struct Bracket {
     mode: usize,
     a: (f64, Root),
     b: (f64, Root),
-    hint: Vec<Option<Root>>,
 }
 
 /// Walks the sweep, tracks the modes and refines their flutter crossings.
@@ -157,7 +155,8 @@ pub fn trace(solver: &dyn RootSolver, parameters: &[f64], start: &StartModes) ->
     let mut failures = Vec::new();
     let mut solves = 0;
     let mut previous: Vec<Candidate> = (0..n).map(|j| start.candidate(j)).collect();
-    let mut present = vec![false; n];
+    // Whether any mode has had a root yet (until then, assign uncapped).
+    let mut started = false;
     let mut last: Vec<Option<Root>> = vec![None; n];
     let mut solved: Vec<f64> = Vec::with_capacity(parameters.len());
     let mut tracked: Vec<Vec<Option<Root>>> = vec![Vec::with_capacity(parameters.len()); n];
@@ -199,8 +198,7 @@ pub fn trace(solver: &dyn RootSolver, parameters: &[f64], start: &StartModes) ->
                 };
                 let candidates: Vec<Candidate> = roots.iter().map(Root::candidate).collect();
                 let refs: Vec<&Candidate> = previous.iter().collect();
-                let first = !present.iter().any(|&p| p);
-                let assignment = assign(&refs, &candidates, !first);
+                let assignment = assign(&refs, &candidates, started);
                 // The worst continuation of the modes that had a root at the
                 // previous point (a lost one costs MAX_COST).
                 let worst = assignment
@@ -214,7 +212,7 @@ pub fn trace(solver: &dyn RootSolver, parameters: &[f64], start: &StartModes) ->
                 // shrink is the problem's (a mode turning overdamped, a k-type
                 // iteration with two solutions), not the grid's.
                 let shrinking = worst < SHRINK * before;
-                if let (false, true, Some(l)) = (first, worst > POOR_MATCH && shrinking, left) {
+                if let (true, true, Some(l)) = (started, worst > POOR_MATCH && shrinking, left) {
                     if depth < MAX_HALVINGS && inserted < budget {
                         inserted += 1;
                         if q == p {
@@ -232,22 +230,20 @@ pub fn trace(solver: &dyn RootSolver, parameters: &[f64], start: &StartModes) ->
                     }
                 }
                 pending.pop();
-                let hint_before = last.clone();
                 for (j, a) in assignment.iter().enumerate() {
                     let root = a.map(|(k, _)| roots[k].clone());
-                    if let (Some(r), Some(l), Some(Some(before))) = (&root, left, last.get(j)) {
+                    if let (Some(r), Some(l), Some(before)) = (&root, left, last[j].take()) {
                         if before.damping <= 0.0 && r.damping > 0.0 {
                             brackets.push(Bracket {
                                 mode: j,
-                                a: (l, before.clone()),
+                                a: (l, before),
                                 b: (q, r.clone()),
-                                hint: hint_before.clone(),
                             });
                         }
                     }
                     if let Some(r) = &root {
                         previous[j] = r.candidate();
-                        present[j] = true;
+                        started = true;
                     }
                     last[j] = root.clone();
                     tracked[j].push(root.map(|r| Root {
@@ -273,7 +269,7 @@ pub fn trace(solver: &dyn RootSolver, parameters: &[f64], start: &StartModes) ->
         if b.b.1.damping - b.a.1.damping <= noise {
             continue;
         }
-        let (root, ends, used) = refine(solver, b.mode, (b.a.0, &b.a.1), (b.b.0, &b.b.1), &b.hint);
+        let (root, ends, used) = refine(solver, (b.a.0, &b.a.1), (b.b.0, &b.b.1));
         solves += used;
         if ends[1] - ends[0] > JUMP {
             jumps.push(Jump {
@@ -323,18 +319,13 @@ pub fn trace(solver: &dyn RootSolver, parameters: &[f64], start: &StartModes) ->
 }
 
 /// Illinois iteration on the damping of one tracked mode between a bracket
-/// (g(a) ≤ 0 < g(b): a neutral mode turning unstable counts too); each trial root is the continuation of the nearer end.
+/// (g(a) ≤ 0 < g(b): a neutral mode turning unstable counts too); each
+/// trial root is the continuation of the nearer end.
 /// Returns the refined root, the damping at the ends of the final bracket
 /// (far apart where g jumps rather than crosses zero) and the number of
 /// solves spent. If a trial solve fails, the better end of the bracket is
 /// returned.
-fn refine(
-    solver: &dyn RootSolver,
-    mode: usize,
-    a: (f64, &Root),
-    b: (f64, &Root),
-    hint: &[Option<Root>],
-) -> (Root, [f64; 2], usize) {
+fn refine(solver: &dyn RootSolver, a: (f64, &Root), b: (f64, &Root)) -> (Root, [f64; 2], usize) {
     let (mut pa, mut ra) = (a.0, a.1.clone());
     let (mut pb, mut rb) = (b.0, b.1.clone());
     let (mut ga, mut gb) = (ra.damping, rb.damping);
@@ -353,12 +344,8 @@ fn refine(
         } else {
             &rb
         };
-        let mut h: Vec<Option<Root>> = hint.to_vec();
-        if mode < h.len() {
-            h[mode] = Some(nearer.clone());
-        }
         used += 1;
-        let Ok(Some(r)) = solver.root_of(p, &nearer.candidate(), Some(&h)) else {
+        let Ok(Some(r)) = solver.root_of(p, &nearer.candidate()) else {
             break;
         };
         let g = r.damping;
