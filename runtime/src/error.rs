@@ -1,6 +1,5 @@
 //! Errors: bad input (exit status 2) and failures of the analysis (exit status 1).
 
-use crate::case::Override;
 use std::fmt;
 use std::path::{Path, PathBuf};
 
@@ -27,17 +26,6 @@ impl InputError {
             line,
             message: message.into(),
         }
-    }
-
-    /// Fills in the line of the key from the case text, unless the error has
-    /// one or an override gave the key's value (it is not in the file).
-    pub fn locate(mut self, text: &str, overrides: &[Override]) -> Self {
-        if let (None, Some(key)) = (self.line, &self.key) {
-            if !overrides.iter().any(|o| o.covers(key)) {
-                self.line = crate::case::locate_line(text, key);
-            }
-        }
-        self
     }
 }
 

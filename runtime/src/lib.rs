@@ -1,10 +1,12 @@
 //! aeroflutter: flutter boundaries of fixed wings and rotary wings.
 //!
-//! Data flows one way: a [`case::Case`] → structural matrices
-//! ([`structure`], from the generated kernels) → an aerodynamic model
-//! ([`aero`]) → a solver over the sweep parameter ([`solver`]) → tracked
-//! roots ([`tracking`]) → flutter and divergence points → reports
-//! ([`report`]).
+//! Data flows one way: a [`case::Case`] and its validated settings → a
+//! [`problem::FlutterProblem`] (the structure along the sweep's
+//! [`operating`] points, one theory, one solver) → structural matrices
+//! ([`structure`], from the generated kernels) and an aerodynamic model
+//! ([`aero`]) → a solver at each sweep point ([`solver`]) → the executor
+//! ([`flutter`]: tracked roots, refined flutter and divergence points, a
+//! verdict) → reports ([`report`]).
 
 pub mod aero;
 pub mod basis;
@@ -14,9 +16,10 @@ pub mod flutter;
 pub mod linalg;
 pub mod model;
 pub mod modes;
+pub mod operating;
+pub mod problem;
 pub mod quadrature;
 pub mod report;
-pub mod rotor;
 pub mod schema;
 pub mod section;
 pub mod solver;

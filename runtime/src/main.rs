@@ -2,8 +2,9 @@
 
 use aeroflutter::case::{self, Case, Override};
 use aeroflutter::error::{AnalysisError, Error, InputError};
-use aeroflutter::flutter::{self, FlutterAnalysis, Method};
-use aeroflutter::model::{rad_s_to_rpm, rpm_to_rad_s, Model};
+use aeroflutter::flutter::{self, FlutterAnalysis};
+use aeroflutter::model::Model;
+use aeroflutter::operating::{rad_s_to_rpm, rpm_to_rad_s};
 use aeroflutter::modes::Mode;
 use aeroflutter::report;
 use aeroflutter::report::{output, plot};
@@ -52,45 +53,42 @@ struct MethodArgs {
 }
 
 impl MethodArgs {
-    /// The method (`--method`, else the case's analysis.method, else
-    /// theodorsen-k) and `--states`.
-    fn resolve(&self, case: &Case) -> Result<(Method, Option<usize>), Error> {
-        let method = match (&self.method, &case.analysis.method) {
-            (Some(m), _) => Method::parse(m).map_err(|msg| usage(&case.file, "--method", msg))?,
-            (None, Some(m)) => Method::parse(m)
-                .map_err(|msg| InputError::new(&case.file, Some("analysis.method"), None, msg))?,
-            (None, None) => Method::TheodorsenK,
-        };
-        let states = self
-            .states
-            .map(|n| positive_integer(&case.file, "--states", n))
-            .transpose()?;
-        Ok((method, states))
+    /// The options as overrides of the case keys they stand for (one
+    /// precedence rule: an option beats the file), each with its name.
+    fn overrides(&self, file: &Path) -> Result<Vec<(&'static str, Override)>, Error> {
+        let mut out = Vec::new();
+        if let Some(m) = &self.method {
+            let value = toml::Value::String(m.clone());
+            out.push(("--method", Override {
+                key: "analysis.method".into(),
+                value,
+            }));
+        }
+        if let Some(n) = self.states {
+            let n = positive_integer(file, "--states", n)?;
+            let value = toml::Value::Integer(n as i64);
+            out.push(("--states", Override {
+                key: "analysis.states".into(),
+                value,
+            }));
+        }
+        Ok(out)
     }
 
-    /// Runs the analysis. The analysis names `analysis.method` and
-    /// `analysis.states` when it rejects them; a value given by an option is
-    /// named as the option.
-    fn analyse(
-        &self,
-        case: &Case,
-        method: Method,
-        states: Option<usize>,
-    ) -> Result<FlutterAnalysis, Error> {
-        flutter::analyse(case, method, states).map_err(|e| match e {
-            Error::Input(mut e) => {
-                let option = match e.key.as_deref() {
-                    Some("analysis.method") if self.method.is_some() => Some("--method"),
-                    Some("analysis.states") if states.is_some() => Some("--states"),
-                    _ => None,
-                };
-                if let Some(option) = option {
-                    e.key = Some(option.to_string());
-                }
-                e.into()
-            }
-            e => e,
-        })
+    /// An option the case's method would ignore is refused.
+    fn check(&self, case: &Case) -> Result<(), Error> {
+        let method = case.analysis.method;
+        if self.states.is_some() && !method.has_states() {
+            return Err(usage(
+                &case.file,
+                "--states",
+                format!(
+                    "{} has no inflow states to set; --states applies to peters-he-p and peters-2d-p",
+                    method.name()
+                ),
+            ));
+        }
+        Ok(())
     }
 }
 
@@ -215,7 +213,7 @@ fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             let e = match cli.command.common() {
-                Some(common) => explain(common, e),
+                Some(common) => explain(common, &cli.command.options(), e),
                 None => e,
             };
             say(&e);
@@ -254,6 +252,19 @@ fn emit(text: &str) -> Result<(), Error> {
 }
 
 impl Command {
+    /// The method options of `flutter` and `sweep` as case-key overrides.
+    fn options(&self) -> Vec<(&'static str, Override)> {
+        match self {
+            Command::Flutter {
+                common, analysis, ..
+            }
+            | Command::Sweep {
+                common, analysis, ..
+            } => analysis.overrides(&common.case).unwrap_or_default(),
+            _ => Vec::new(),
+        }
+    }
+
     /// The case options of the commands that read a case.
     fn common(&self) -> Option<&Common> {
         match self {
@@ -266,30 +277,37 @@ impl Command {
     }
 }
 
-/// Gives an input error its line in the case file, unless a `--set` gave the
-/// key's value.
-fn explain(common: &Common, e: Error) -> Error {
-    let Error::Input(e) = e else { return e };
-    match std::fs::read_to_string(&common.case) {
-        Ok(text) if e.file == common.case => {
-            let overrides: Vec<Override> = common
-                .set
-                .iter()
-                .filter_map(|s| Override::parse(s).ok())
-                .collect();
-            e.locate(&text, &overrides).into()
+/// Gives an input error its line in the case file, unless a `--set` or an
+/// option gave the key's value; a key an option gave is named as the option.
+fn explain(common: &Common, options: &[(&'static str, Override)], e: Error) -> Error {
+    let Error::Input(mut e) = e else { return e };
+    if e.file == common.case {
+        if let Ok(text) = std::fs::read_to_string(&common.case) {
+            e = case::locate(e, &text, &overrides(common, options).unwrap_or_default());
         }
-        _ => e.into(),
     }
+    if let Some((option, _)) = options.iter().find(|(_, o)| e.key.as_ref() == Some(&o.key)) {
+        e.key = Some(option.to_string());
+    }
+    e.into()
 }
 
-fn load(common: &Common) -> Result<Case, Error> {
-    let overrides = common
+/// The `--set` overrides, then the options'.
+fn overrides(
+    common: &Common,
+    options: &[(&'static str, Override)],
+) -> Result<Vec<Override>, Error> {
+    let mut out = common
         .set
         .iter()
         .map(|s| Override::parse(s).map_err(|m| InputError::new(&common.case, None, None, m)))
         .collect::<Result<Vec<_>, _>>()?;
-    Ok(case::load(&common.case, &overrides)?)
+    out.extend(options.iter().map(|(_, o)| o.clone()));
+    Ok(out)
+}
+
+fn load(common: &Common, options: &[(&'static str, Override)]) -> Result<Case, Error> {
+    Ok(case::load(&common.case, &overrides(common, options)?)?)
 }
 
 fn usage(file: &Path, option: &str, message: impl Into<String>) -> Error {
@@ -372,7 +390,7 @@ fn run(cli: &Cli) -> Result<(), Error> {
         )),
         Command::Modes { common, count, rpm } => {
             let count = positive_integer(&common.case, "--count", *count)?;
-            let case = load(common)?;
+            let case = load(common, &[])?;
             let model = Model::new(&case)?;
             let omega = match *rpm {
                 Some(r) if !(r.is_finite() && r >= 0.0) => {
@@ -406,8 +424,9 @@ fn run(cli: &Cli) -> Result<(), Error> {
             locus,
             csv,
         } => {
-            let case = load(common)?;
-            let (method, states) = analysis.resolve(&case)?;
+            let case = load(common, &analysis.overrides(&common.case)?)?;
+            analysis.check(&case)?;
+            let method = case.analysis.method;
             if locus.is_some() && method.is_k_type() {
                 return Err(locus_refused(&common.case));
             }
@@ -419,7 +438,7 @@ fn run(cli: &Cli) -> Result<(), Error> {
                     ("--locus", locus.as_deref()),
                 ],
             )?;
-            let analysis = analysis.analyse(&case, method, states)?;
+            let analysis = flutter::analyse(&case)?;
             for w in &analysis.warnings {
                 say(format!("warning: {w}"));
             }
@@ -483,7 +502,7 @@ fn fan(
     csv: Option<&Path>,
 ) -> Result<(), Error> {
     let count = positive_integer(&common.case, "--count", count)?;
-    let case = load(common)?;
+    let case = load(common, &[])?;
     let model = Model::new(&case)?;
     if model.nominal_rotor_speed() == 0.0 {
         return Err(usage(
@@ -665,10 +684,12 @@ fn sweep(
         InputError::new(file, None, None, format!("cannot read the case file ({e})"))
     })?;
     case::check_numeric_key(&text, &key).map_err(|m| usage(file, &key, m))?;
+    let options = analysis.overrides(file)?;
     let cases: Vec<Result<Case, Error>> = tokens
         .iter()
         .map(|(_, value)| {
             let mut overrides = fixed.clone();
+            overrides.extend(options.iter().map(|(_, o)| o.clone()));
             overrides.push(Override {
                 key: key.clone(),
                 value: value.clone(),
@@ -677,8 +698,11 @@ fn sweep(
         })
         .collect();
     // Every value shares the case's method: the swept key is numeric.
-    let (method, states) = match cases.iter().find_map(|c| c.as_ref().ok()) {
-        Some(c) => analysis.resolve(c)?,
+    let method = match cases.iter().find_map(|c| c.as_ref().ok()) {
+        Some(c) => {
+            analysis.check(c)?;
+            c.analysis.method
+        }
         None => return Err(first_error(cases)),
     };
     check_outputs(file, &[("--csv", csv), ("--plot", plot_path)])?;
@@ -691,7 +715,7 @@ fn sweep(
         .par_iter()
         .map(|c| {
             let c = c.as_ref().map_err(Clone::clone)?;
-            let r = analysis.analyse(c, method, states);
+            let r = flutter::analyse(c);
             if let Some(b) = &bar {
                 b.inc(1);
             }
@@ -706,7 +730,7 @@ fn sweep(
     }
     let runs: Vec<Result<(&Case, FlutterAnalysis), Error>> = runs
         .into_iter()
-        .map(|r| r.map_err(|e| explain(common, e)))
+        .map(|r| r.map_err(|e| explain(common, &options, e)))
         .collect();
     for (v, r) in values.iter().zip(&runs) {
         match r {

@@ -147,13 +147,3 @@ impl<'a> Model<'a> {
         natural_modes(&self.structure(rotor_speed))
     }
 }
-
-/// Converts rpm to rad/s.
-pub fn rpm_to_rad_s(rpm: f64) -> f64 {
-    rpm * std::f64::consts::PI / 30.0
-}
-
-/// Converts rad/s to rpm.
-pub fn rad_s_to_rpm(w: f64) -> f64 {
-    w * 30.0 / std::f64::consts::PI
-}

@@ -125,7 +125,8 @@ pub fn natural_modes(s: &Structure) -> Result<Vec<Mode>, AnalysisError> {
 mod tests {
     use super::*;
     use crate::case::{self, Override};
-    use crate::model::{rpm_to_rad_s, Model};
+    use crate::model::Model;
+    use crate::operating::rpm_to_rad_s;
     use std::path::Path;
 
     fn modes_of(name: &str, sets: &[&str], rpm: f64) -> Vec<Mode> {

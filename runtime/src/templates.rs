@@ -11,8 +11,9 @@ pub const ROTOR: &str = include_str!("templates/rotor.toml");
 mod tests {
     use super::*;
     use crate::case::{self, Kind, SweepVariable};
-    use crate::flutter::{self, Method};
-    use crate::model::{rpm_to_rad_s, Model};
+    use crate::flutter;
+    use crate::model::Model;
+    use crate::operating::rpm_to_rad_s;
     use std::path::Path;
 
     #[test]
@@ -20,9 +21,7 @@ mod tests {
         let case =
             case::parse(Path::new("wing.toml"), WING, &[]).expect("the wing template parses");
         assert_eq!(case.kind, Kind::Wing);
-        let method = Method::parse(case.analysis.method.as_deref().unwrap_or("theodorsen-k"))
-            .expect("a known method");
-        let a = flutter::analyse(&case, method, None).expect("the wing template runs");
+        let a = flutter::analyse(&case).expect("the wing template runs");
         let p = a
             .flutter
             .first()

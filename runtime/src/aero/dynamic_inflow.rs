@@ -15,13 +15,18 @@
 //! generated kernels.
 
 use super::finite_state::{quasi_steady, LoadModel};
-use super::inflow::InflowModel;
+use super::inflow::{self, Flow, InflowModel};
+use super::{StateSpace, StateSpaceAero};
+use crate::case::PetersHeStates;
+use crate::error::AnalysisError;
+use crate::model::Model;
+use crate::operating::Operating;
 use crate::basis::{poly_mul, poly_scale, Factor, Integrator};
 use crate::section::Segment;
-use crate::solver::p_method::StateSpace;
 use crate::structure::Structure;
 use faer::Mat;
 use std::f64::consts::PI;
+use std::sync::OnceLock;
 
 /// Where the blade is and how fast the air is.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -160,4 +165,116 @@ fn compose(phi: &[f64], r: [f64; 2]) -> Vec<f64> {
         next[0] += c;
         next
     })
+}
+
+/// Blades in the inflow models' blade sum: the thesis's equations are those
+/// of one blade frozen at ψ = 90° (Q = 1 in [`inflow::blade_sum`]).
+pub const INFLOW_BLADES: u32 = 1;
+
+/// The steady flow the inflow models see on the frozen blade, normalised by
+/// V_ref = ΩR.
+///
+/// The thesis's blades hover at zero angle of attack without thrust, so the
+/// physical hover flow (μ = 0, λ = 0) has V_T = V = 0: the inflow equations
+/// would have no restoring term at all. The thesis calls hover α = 0
+/// (section 2.3.4.1; by eq. 2-30 axial flow is really α = 90°, errata) and
+/// uses the fixed-wing matrices of section 3.4, i.e. the flow of a lifting
+/// line moving edgewise through still air (α = 0 by eq. 2-30). We do the same
+/// in the blade's frame: the in-plane speed at the frozen blade's tip is
+/// ΩR + U∞, so the edgewise ratio is 1 + μ (μ = U∞/(ΩR)), and the steady
+/// through-flow λ = `analysis.inflow_ratio` (default 0) is all induced:
+/// V_T = √((1 + μ)² + λ²), V = ((1 + μ)² + 2λ²)/V_T. This reproduces the
+/// fixed-wing model at Ω → U/R and stays regular for every λ ≥ 0.
+pub fn blade_flow(rotor_speed: f64, forward_speed: f64, radius: f64, inflow_ratio: f64) -> Flow {
+    Flow::forward_flight(
+        1.0 + forward_speed / (rotor_speed * radius),
+        inflow_ratio,
+        inflow_ratio,
+    )
+}
+
+/// Which dynamic-inflow model.
+#[derive(Clone, Copy, Debug)]
+pub enum InflowKind {
+    PittPeters,
+    PetersHe(PetersHeStates),
+}
+
+/// A dynamic-inflow theory on any structure, one blade frozen at the
+/// operating azimuth: V_ref = ΩR and the blade-frame flow of [`blade_flow`]
+/// on a rotor; V_ref = U∞ and the fixed wing's flow (μ = 1, λ = 0; section
+/// 3.4) at Ω = 0, with R the tip radius (a wing's semi-span) throughout.
+pub struct InflowTheory<'a> {
+    pub model: &'a Model<'a>,
+    pub kind: InflowKind,
+    /// λ = v/(ΩR) of a rotor.
+    pub inflow_ratio: f64,
+    /// The inflow model at Ω = 0, the same at every airspeed.
+    at_rest: OnceLock<Result<InflowModel, String>>,
+}
+
+impl<'a> InflowTheory<'a> {
+    pub fn new(model: &'a Model<'a>, kind: InflowKind, inflow_ratio: f64) -> Self {
+        InflowTheory {
+            model,
+            kind,
+            inflow_ratio,
+            at_rest: OnceLock::new(),
+        }
+    }
+
+    fn inflow(&self, flow: &Flow) -> Result<InflowModel, String> {
+        match self.kind {
+            InflowKind::PittPeters => inflow::pitt_peters(flow, INFLOW_BLADES),
+            InflowKind::PetersHe(n) => inflow::peters_he_selected(n, flow, INFLOW_BLADES),
+        }
+    }
+}
+
+impl StateSpaceAero for InflowTheory<'_> {
+    fn model(&self, structure: &Structure, at: &Operating) -> Result<StateSpace, AnalysisError> {
+        let span = &self.model.case.span;
+        let on_rotor;
+        let (reference_speed, model) = if at.rotor_speed == 0.0 {
+            let model = self
+                .at_rest
+                .get_or_init(|| self.inflow(&Flow::fixed_wing()))
+                .as_ref()
+                .map_err(|e| AnalysisError(e.clone()))?;
+            (at.forward_speed, model)
+        } else {
+            let flow = blade_flow(at.rotor_speed, at.forward_speed, span.tip, self.inflow_ratio);
+            on_rotor = self.inflow(&flow).map_err(AnalysisError)?;
+            (at.rotor_speed * span.tip, &on_rotor)
+        };
+        let frozen = Frozen {
+            speed: at.speed_field(span).coefficients(),
+            reference_speed,
+            radius: span.tip,
+            azimuth: at.azimuth,
+        };
+        Ok(state_space(
+            structure,
+            &self.model.integrator,
+            self.model.case.air_density,
+            &frozen,
+            model,
+        ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The blade-frame flow is regular for zero inflow and in forward flight.
+    #[test]
+    fn blade_flow_is_regular() {
+        for (mu, lambda) in [(0.0, 0.0), (0.2, 0.0), (0.0, 0.05)] {
+            let p = blade_flow(20.0, mu * 20.0 * 6.0, 6.0, lambda)
+                .parameters()
+                .expect("regular flow");
+            assert!(p.mass_flow >= 1.0 + mu - 1e-12);
+        }
+    }
 }

@@ -23,7 +23,10 @@
 
 use crate::basis::{poly_mul, poly_scale, Basis, Integrator};
 use crate::section::Segment;
-use crate::solver::p_method::StateSpace;
+use super::{StateSpace, StateSpaceAero};
+use crate::error::AnalysisError;
+use crate::model::Model;
+use crate::operating::Operating;
 use crate::structure::Structure;
 use faer::Mat;
 use std::f64::consts::PI;
@@ -214,5 +217,26 @@ pub fn state_space(
         kz: Mat::zeros(nz, n),
         ez,
         gz,
+    }
+}
+
+/// A 2-D finite-state theory (Wagner/Jones, Peters 2-D) on any structure:
+/// its section states along the span, at the operating point's U(x).
+pub struct FiniteStateTheory<'a> {
+    pub model: &'a Model<'a>,
+    pub states: SectionStates,
+}
+
+impl StateSpaceAero for FiniteStateTheory<'_> {
+    fn model(&self, structure: &Structure, at: &Operating) -> Result<StateSpace, AnalysisError> {
+        let m = self.model;
+        Ok(state_space(
+            structure,
+            &m.integrator,
+            m.case.air_density,
+            at.speed_field(&m.case.span).coefficients(),
+            &self.states,
+            m.basis.nt,
+        ))
     }
 }

@@ -564,13 +564,7 @@ pub fn peters_he(total_states: usize, flow: &Flow, blades: u32) -> Result<Inflow
 /// 2π·(1/2π).) Hence f_n = ½ · (1/(2π) for m = 0, 1/π otherwise) · S_m(Q)
 /// and D = L̃⁻¹ V̂ (eq. 2-42's order; eqs. 3-172/4-160 write V L⁻¹, which is
 /// the same for the default scalar V).
-/// How a Peters–He state set is chosen (Table 3.1): by its total, or by the
-/// highest harmonic and polynomial order.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum PetersHeStates {
-    Total(usize),
-    Harmonics { harmonics: u32, order: u32 },
-}
+pub use crate::case::PetersHeStates;
 
 /// The Peters–He model of a state selection.
 pub fn peters_he_selected(

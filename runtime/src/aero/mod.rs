@@ -1,15 +1,52 @@
-//! Unsteady aerodynamic theories, each a module of its own.
+//! Unsteady aerodynamic theories, each a module of its own, and the two
+//! shapes the solvers see them in.
 //!
-//! Frequency-domain theories (Theodorsen, Loewy) give the generalized
-//! aerodynamic force of harmonic motion; time-domain theories (Wagner, the
-//! inflow models) give a state-space augmentation. Solvers see only those two
-//! shapes, never the theory behind them.
+//! Frequency-domain theories (Theodorsen, Loewy: [`strip`] with a
+//! [`deficiency`]) give the generalized aerodynamic force of harmonic motion,
+//! [`HarmonicAero`]; time-domain theories (Wagner and Peters 2-D:
+//! [`finite_state`]; Pitt–Peters and Peters–He: [`dynamic_inflow`]) give a
+//! state-space augmentation, [`StateSpaceAero`]. Both take the operating
+//! point, so each theory serves a wing (Ω = 0) and a rotor blade alike.
+//! Solvers see only these traits, never the theory behind them.
 
+pub mod deficiency;
 pub mod dynamic_inflow;
 pub mod finite_state;
 pub mod inflow;
 pub mod loewy;
 pub mod peters_2d;
+pub mod state_space;
 pub mod strip;
 pub mod theodorsen;
 pub mod wagner;
+
+pub use state_space::StateSpace;
+
+use crate::error::AnalysisError;
+use crate::operating::Operating;
+use crate::structure::Structure;
+use faer::{c64, Mat};
+
+/// A theory of harmonic motion: the generalized force F(ω) at an operating
+/// point, with −ω²Mq + Kq = Fq.
+pub trait HarmonicAero: Sync {
+    fn force(&self, omega: f64, at: &Operating) -> Mat<c64>;
+
+    /// A warning on a flutter point at frequency ω, where the theory is
+    /// doubtful there (Loewy's wake near resonance).
+    fn caveat(&self, _omega: f64, _at: &Operating) -> Option<String> {
+        None
+    }
+}
+
+/// A time-domain theory: the state-space model of a structure at an
+/// operating point.
+pub trait StateSpaceAero: Sync {
+    fn model(&self, structure: &Structure, at: &Operating) -> Result<StateSpace, AnalysisError>;
+}
+
+/// A theory in the shape its solvers need.
+pub enum Theory<'a> {
+    Harmonic(Box<dyn HarmonicAero + 'a>),
+    StateSpace(Box<dyn StateSpaceAero + 'a>),
+}

@@ -10,11 +10,92 @@
 //! of A in eqs. 3-29..3-32). The generalized forces are Q_h = −∫ L W and
 //! Q_θ = ∫ M Θ, so that the equations of motion read −ω²Mq + Kq = F q.
 
+use super::deficiency::Deficiency;
+use super::loewy::loewy_resonance;
+use super::theodorsen::theodorsen;
+use super::HarmonicAero;
 use crate::basis::{Basis, Integrator};
-use crate::quadrature::SpanQuadrature;
+use crate::model::Model;
+use crate::operating::Operating;
+use crate::quadrature::{SpanQuadrature, DEFAULT_NODES};
 use crate::section::Section;
 use crate::section::Segment;
 use faer::{c64, Mat};
+use std::sync::OnceLock;
+
+/// Below this distance from resonance, |e^{kh + i2πm} − 1|, the returning
+/// wake amplifies the shed vorticity more than twofold and a warning is given.
+pub const RESONANCE_WARNING: f64 = 0.5;
+
+/// Strip theory with a lift deficiency function, on any structure: where U
+/// is uniform along the span (a wing) every block is a weighted sum of
+/// generated kernels ([`wing_force`]); where it varies (a rotating blade) the
+/// local reduced frequency k(r) = bω/U(r) makes the integrand non-polynomial
+/// and the loads come from quadrature ([`rotor_force`]).
+pub struct StripTheory<'a> {
+    model: &'a Model<'a>,
+    deficiency: Deficiency,
+    quadrature: OnceLock<SpanQuadrature>,
+}
+
+impl<'a> StripTheory<'a> {
+    pub fn new(model: &'a Model<'a>, deficiency: Deficiency) -> Self {
+        StripTheory {
+            model,
+            deficiency,
+            quadrature: OnceLock::new(),
+        }
+    }
+}
+
+impl HarmonicAero for StripTheory<'_> {
+    fn force(&self, omega: f64, at: &Operating) -> Mat<c64> {
+        let m = self.model;
+        let rho = m.case.air_density;
+        let d = self.deficiency;
+        // Theodorsen's C(k) depends on k alone: exact kernels where U is uniform.
+        if matches!(d, Deficiency::Theodorsen) && at.speed_field(&m.case.span).u1 == 0.0 {
+            return wing_force(
+                &m.integrator,
+                &m.basis,
+                rho,
+                at.forward_speed,
+                omega,
+                &theodorsen,
+            );
+        }
+        let q = self
+            .quadrature
+            .get_or_init(|| SpanQuadrature::new(&m.case.span, &m.basis, DEFAULT_NODES));
+        rotor_force(q, m.basis.nw, m.basis.nt, rho, omega, at, &|k, s| {
+            d.eval(k, s, omega, at.rotor_speed)
+        })
+    }
+
+    /// Loewy's C(k, h, m) near resonance at three-quarter radius.
+    fn caveat(&self, omega: f64, at: &Operating) -> Option<String> {
+        let Deficiency::Loewy {
+            inflow_ratio,
+            radius,
+            blades,
+            frequency_ratio,
+        } = self.deficiency
+        else {
+            return None;
+        };
+        let w = at.rotor_speed;
+        let bt = self.model.case.span.section_at(0.75 * radius).half_chord();
+        let h = Deficiency::wake_spacing(inflow_ratio, radius, bt, blades);
+        let m = Deficiency::frequency_ratio(frequency_ratio, omega, w, blades);
+        let k = bt * omega / (0.75 * w * radius);
+        let d = loewy_resonance(k, h, m).filter(|d| *d < RESONANCE_WARNING)?;
+        Some(format!(
+            "Loewy's returning wake is near resonance at the flutter point (m = {m:.3}, kh = {:.3} at 0.75 R: |e^(kh + i2πm) − 1| = {d:.3}); C(k, h, m) tends to J1/(J1 + iJ0) there and the result is sensitive to m and λ",
+            k * h
+        ))
+    }
+}
+
 
 /// Per-unit-span load coefficients of one section: (L_h, L_θ, M_h, M_θ) with
 /// L = L_h h + L_θ θ and M = M_h h + M_θ θ.
@@ -86,15 +167,15 @@ pub fn wing_force(
 /// quadrature: the local reduced frequency k(r) = bω/U(r) makes the
 /// integrand non-polynomial. `deficiency(k, section)` gives C at a node
 /// (Theodorsen's C(k) or Loewy's C(k, h, m)); where U = 0 the circulatory
-/// terms vanish and C is not evaluated. `speed` = [U∞, Ω] gives
-/// U(r) = U∞ + Ωr in m/s. Same signs as [`wing_force`].
+/// terms vanish and C is not evaluated. U(r) = U∞ + Ωr of the operating
+/// point. Same signs as [`wing_force`].
 pub fn rotor_force(
     quadrature: &SpanQuadrature,
     nw: usize,
     nt: usize,
     rho: f64,
     omega: f64,
-    speed: [f64; 2],
+    at: &Operating,
     deficiency: &dyn Fn(f64, &Section) -> c64,
 ) -> Mat<c64> {
     let n = nw + nt;
@@ -102,7 +183,7 @@ pub fn rotor_force(
     for node in &quadrature.nodes {
         let s = &node.section;
         let b = s.half_chord();
-        let u = speed[0] + speed[1] * node.r;
+        let u = at.speed_at(node.r);
         let c = if u > 0.0 {
             deficiency(b * omega / u, s)
         } else {
@@ -136,7 +217,36 @@ pub fn rotor_force(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::aero::theodorsen::theodorsen;
+    use crate::case;
+    use std::path::Path;
+
+    /// h → ∞ (a large steady inflow) turns Loewy's blade loads into Theodorsen's.
+    #[test]
+    fn loewy_with_infinite_wake_spacing_is_theodorsen() {
+        let text = "[structure]\nkind = \"rotor\"\nlength = 6.0\nroot = 0.3\nflap = \"clamped\"\nblades = 4\nrotor_speed_rpm = 200.0\n[structure.section]\nmass_per_length = 10.0\nchord = 0.4\ncg_offset = 0.02\npolar_inertia = 0.2\nei = 1e5\ngj = 1e4\nelastic_axis = -0.4\n[expansion]\nbending_terms = 6\ntorsion_terms = 6\n";
+        let c = case::parse(Path::new("t.toml"), text, &[]).expect("valid case");
+        let model = Model::new(&c).unwrap();
+        let at = Operating::rotor(21.0, 0.0);
+        let loewy = StripTheory::new(
+            &model,
+            Deficiency::Loewy {
+                inflow_ratio: 1e6,
+                radius: 6.0,
+                blades: 4,
+                frequency_ratio: Some(0.25),
+            },
+        )
+        .force(60.0, &at);
+        let theo = StripTheory::new(&model, Deficiency::Theodorsen).force(60.0, &at);
+        for i in 0..12 {
+            for j in 0..12 {
+                assert!(
+                    (loewy[(i, j)] - theo[(i, j)]).norm() <= 1e-12 * theo[(i, i)].norm(),
+                    "({i}, {j})"
+                );
+            }
+        }
+    }
 
     /// The classical typical section of Hodges & Pierce ("Introduction to
     /// Structural Dynamics and Aeroelasticity", 2nd ed., section 5.6: a = −1/5,

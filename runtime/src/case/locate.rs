@@ -1,6 +1,19 @@
 //! Finding the line of a dotted key in case text.
 
+use super::Override;
+use crate::error::InputError;
 use serde::Deserialize;
+
+/// Fills in the line of an error's key from the case text, unless the error
+/// has one or an override gave the key's value (it is not in the file).
+pub fn locate(mut e: InputError, text: &str, overrides: &[Override]) -> InputError {
+    if let (None, Some(key)) = (e.line, &e.key) {
+        if !overrides.iter().any(|o| o.covers(key)) {
+            e.line = locate_line(text, key);
+        }
+    }
+    e
+}
 
 pub(super) fn line_of(text: &str, offset: usize) -> usize {
     text[..offset.min(text.len())].matches('\n').count() + 1

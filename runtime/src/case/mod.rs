@@ -8,13 +8,20 @@
 //! without telling anyone).
 
 mod locate;
+mod method;
 mod overrides;
 mod raw;
+mod settings;
 mod validate;
 
-pub use locate::locate_line;
+pub use locate::{locate, locate_line};
+pub use method::Method;
 pub use overrides::{check_numeric_key, parse_value, Override};
 pub(crate) use raw::RawCase;
+pub use settings::{
+    peters_he_totals, FlutterSettings, PetersHeStates, TheorySettings, PETERS_2D_DEFAULT_STATES,
+    PETERS_2D_MAX_STATES, PETERS_HE_DEFAULT_STATES,
+};
 
 use crate::error::InputError;
 use crate::section::Span;
@@ -66,10 +73,12 @@ pub struct Expansion {
     pub torsion_terms: usize,
 }
 
-/// Optional analysis settings; each method reads the ones it needs.
+/// The analysis keys, each checked on its own; [`FlutterSettings`] checks
+/// the rules between them and picks the ones the method reads.
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct Analysis {
-    pub method: Option<String>,
+    /// `analysis.method`, default theodorsen-k.
+    pub method: Method,
     pub states: Option<usize>,
     /// Peters–He by harmonics × order (Table 3.1): the highest harmonic r and
     /// polynomial order j − 1; both or neither.
@@ -134,10 +143,10 @@ pub fn parse(path: &Path, text: &str, overrides: &[Override]) -> Result<Case, In
             .map_err(|m| InputError::new(path, Some(&o.key), None, format!("--set: {m}")))?;
     }
     let invalid =
-        |(key, msg): Invalid| InputError::new(path, Some(&key), None, msg).locate(text, overrides);
+        |(key, msg): Invalid| locate(InputError::new(path, Some(&key), None, msg), text, overrides);
     raw::check_tables(&table).map_err(invalid)?;
     let raw = raw::read(table).map_err(|(key, msg)| {
-        InputError::new(path, key.as_deref(), None, msg).locate(text, overrides)
+        locate(InputError::new(path, key.as_deref(), None, msg), text, overrides)
     })?;
     validate::validate(path, raw).map_err(invalid)
 }

@@ -4,7 +4,7 @@
 //! the reader enforces on single keys.
 
 use super::{bad, first_line, Invalid, MAX_TERMS};
-use crate::flutter::Method;
+use super::Method;
 use schemars::{JsonSchema, Schema};
 use serde::Deserialize;
 
@@ -165,8 +165,8 @@ pub(super) struct RawAir {
 #[schemars(rename = "Analysis")]
 pub(super) struct RawAnalysis {
     /// Flutter method (default "theodorsen-k"; --method overrides).
-    #[schemars(transform = analysis_method)]
-    pub(super) method: Option<String>,
+    #[schemars(with = "Option<String>", transform = analysis_method)]
+    pub(super) method: Option<Method>,
     /// Inflow states (--states overrides): peters-he-p a Table 3.1 total 1,
     /// 3, 6, 10, 15, 21, 28, … (default 21); peters-2d-p 1 to 15 (default 8).
     #[schemars(range(min = 1))]

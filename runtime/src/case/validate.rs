@@ -85,7 +85,7 @@ pub(super) fn validate(path: &Path, raw: RawCase) -> Result<Case, Invalid> {
             Kind::Rotor {
                 flap,
                 blades: blades as u32,
-                rotor_speed: crate::model::rpm_to_rad_s(rpm),
+                rotor_speed: crate::operating::rpm_to_rad_s(rpm),
             }
         }
         other => {
@@ -210,7 +210,7 @@ pub(super) fn validate(path: &Path, raw: RawCase) -> Result<Case, Invalid> {
                 finite("analysis.forward_speed", v)?;
             }
             Analysis {
-                method: a.method,
+                method: a.method.unwrap_or_default(),
                 states,
                 harmonics,
                 order,

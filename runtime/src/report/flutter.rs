@@ -3,7 +3,7 @@
 
 use crate::case::{Case, Kind, SweepVariable};
 use crate::flutter::{FlutterAnalysis, Verdict};
-use crate::model::rad_s_to_rpm;
+use crate::operating::rad_s_to_rpm;
 use crate::report::plot;
 use crate::solver::{Branch, DivergencePoint, FlutterPoint, Root};
 use serde_json::{json, Value};

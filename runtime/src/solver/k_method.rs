@@ -7,20 +7,18 @@
 //! The damping is meaningful only where g = 0: the flutter point.
 //!
 //! The sweep parameter is the reduced velocity 1/k, which grows with U.
+//! It applies where the aerodynamics depend on ω and U through k alone: a
+//! structure at rest in a uniform stream (a wing); a rotating blade, whose
+//! k varies along the span, runs the modified k method.
 
-use super::{Root, RootSolver};
+use super::{Plant, Root, RootSolver};
+use crate::aero::HarmonicAero;
 use crate::error::AnalysisError;
 use crate::linalg;
 use faer::{c64, Mat};
 
-/// A theory of harmonic motion: F(ω, speed) with −ω²Mq + Kq = Fq.
-pub trait HarmonicAero: Sync {
-    fn force(&self, omega: f64, speed: f64) -> Mat<c64>;
-}
-
 pub struct KMethod<'a> {
-    pub mass: &'a Mat<f64>,
-    pub stiffness: &'a Mat<f64>,
+    pub plant: &'a dyn Plant,
     pub aero: &'a dyn HarmonicAero,
     /// b_ref, m: the half chord that defines k.
     pub reference_half_chord: f64,
@@ -32,12 +30,15 @@ impl RootSolver for KMethod<'_> {
         reduced_velocity: f64,
         _hint: Option<&[Option<Root>]>,
     ) -> Result<Vec<Root>, AnalysisError> {
-        let n = self.mass.nrows();
         let b = self.reference_half_chord;
+        let at = self.plant.operating(b * reduced_velocity);
+        let structure = self.plant.structure(&at);
+        let (mass, stiffness) = (&structure.mass, &structure.stiffness);
+        let n = mass.nrows();
         // At fixed k, F(ω, bω/k) / ω² does not depend on ω: evaluate at ω = 1.
-        let a = self.aero.force(1.0, b * reduced_velocity);
-        let rhs = Mat::<c64>::from_fn(n, n, |i, j| c64::new(self.mass[(i, j)], 0.0) + a[(i, j)]);
-        let k = Mat::<c64>::from_fn(n, n, |i, j| c64::new(self.stiffness[(i, j)], 0.0));
+        let a = self.aero.force(1.0, &at);
+        let rhs = Mat::<c64>::from_fn(n, n, |i, j| c64::new(mass[(i, j)], 0.0) + a[(i, j)]);
+        let k = Mat::<c64>::from_fn(n, n, |i, j| c64::new(stiffness[(i, j)], 0.0));
         let pencil = linalg::solve_complex(k.as_ref(), rhs.as_ref()).map_err(|e| {
             AnalysisError(format!(
                 "the k-method pencil at 1/k = {reduced_velocity:.4} is singular ({e})"

@@ -19,8 +19,26 @@ pub use trace::{
 
 use crate::error::AnalysisError;
 use crate::modes::ModeKind;
+use crate::operating::Operating;
+use crate::structure::Structure;
 use crate::tracking::{match_roots, Candidate};
 use faer::c64;
+use std::borrow::Cow;
+
+/// The flutter problem as a solver sees it: the operating point at each
+/// sweep parameter, the structure there, and the modes to start from.
+/// Solvers get the aerodynamics separately, as a [`crate::aero`] trait.
+pub trait Plant: Sync {
+    /// The operating point at a sweep parameter (airspeed, rotor or
+    /// forward speed, SI).
+    fn operating(&self, parameter: f64) -> Operating;
+    /// M and K at an operating point.
+    fn structure(&self, at: &Operating) -> Cow<'_, Structure>;
+    /// The natural modes tracking starts from.
+    fn start(&self) -> &StartModes;
+    /// Gives the roots of a sweep point their reported reduced frequency.
+    fn place(&self, at: &Operating, roots: &mut [Root]);
+}
 
 /// One root of the flutter problem.
 #[derive(Clone, Debug, PartialEq)]

@@ -16,10 +16,12 @@
 //! tracking reports the gap.
 
 use super::iteration::{iterate, iterate_one, FrequencyDependent, Iteration};
-use super::k_method::HarmonicAero;
-use super::{Root, RootSolver, StartModes};
+use super::{Plant, Root, RootSolver};
+use crate::aero::HarmonicAero;
 use crate::error::AnalysisError;
 use crate::linalg;
+use crate::operating::Operating;
+use crate::structure::Structure;
 use crate::tracking::Candidate;
 use faer::{c64, Mat};
 
@@ -30,23 +32,27 @@ const SETTINGS: Iteration = Iteration {
 };
 
 pub struct ModifiedK<'a> {
-    pub mass: &'a Mat<f64>,
-    pub stiffness: &'a Mat<f64>,
-    /// F(ω, parameter) with −ω²Mq + Kq = Fq.
+    pub plant: &'a dyn Plant,
+    /// F(ω) with −ω²Mq + Kq = Fq.
     pub aero: &'a dyn HarmonicAero,
-    pub start: &'a StartModes,
 }
 
-impl ModifiedK<'_> {
+/// The modified-k problem at one sweep point.
+struct Point<'a> {
+    structure: &'a Structure,
+    aero: &'a dyn HarmonicAero,
+    at: Operating,
+}
+
+impl FrequencyDependent for Point<'_> {
     /// All roots of eq. 4-24 with the aerodynamics evaluated at ω.
-    pub fn roots_at(&self, parameter: f64, omega: f64) -> Result<Vec<Root>, AnalysisError> {
-        let n = self.mass.nrows();
-        let f = self.aero.force(omega, parameter);
+    fn roots_at(&self, parameter: f64, omega: f64) -> Result<Vec<Root>, AnalysisError> {
+        let (mass, stiffness) = (&self.structure.mass, &self.structure.stiffness);
+        let n = mass.nrows();
+        let f = self.aero.force(omega, &self.at);
         let w2 = omega * omega;
-        let rhs = Mat::<c64>::from_fn(n, n, |i, j| {
-            c64::new(self.mass[(i, j)], 0.0) + f[(i, j)] / w2
-        });
-        let k = Mat::<c64>::from_fn(n, n, |i, j| c64::new(self.stiffness[(i, j)], 0.0));
+        let rhs = Mat::<c64>::from_fn(n, n, |i, j| c64::new(mass[(i, j)], 0.0) + f[(i, j)] / w2);
+        let k = Mat::<c64>::from_fn(n, n, |i, j| c64::new(stiffness[(i, j)], 0.0));
         let pencil = linalg::solve_complex(k.as_ref(), rhs.as_ref()).map_err(|e| {
             AnalysisError(format!(
                 "the stiffness matrix at {parameter:.4} is singular ({e})"
@@ -75,9 +81,24 @@ impl ModifiedK<'_> {
     }
 }
 
-impl FrequencyDependent for ModifiedK<'_> {
-    fn roots_at(&self, parameter: f64, omega: f64) -> Result<Vec<Root>, AnalysisError> {
-        ModifiedK::roots_at(self, parameter, omega)
+impl ModifiedK<'_> {
+    /// `f` applied to the problem at a sweep point; the roots it returns
+    /// placed on the sweep.
+    fn at<T>(
+        &self,
+        parameter: f64,
+        f: impl FnOnce(&Point) -> Result<T, AnalysisError>,
+        roots: impl FnOnce(&mut T) -> &mut [Root],
+    ) -> Result<T, AnalysisError> {
+        let at = self.plant.operating(parameter);
+        let structure = self.plant.structure(&at);
+        let mut out = f(&Point {
+            structure: &structure,
+            aero: self.aero,
+            at,
+        })?;
+        self.plant.place(&at, roots(&mut out));
+        Ok(out)
     }
 }
 
@@ -91,10 +112,18 @@ impl RootSolver for ModifiedK<'_> {
         parameter: f64,
         hint: Option<&[Option<Root>]>,
     ) -> Result<Vec<Root>, AnalysisError> {
-        iterate(self, parameter, self.start, hint, SETTINGS)
+        self.at(
+            parameter,
+            |p| iterate(p, parameter, self.plant.start(), hint, SETTINGS),
+            |r| r.as_mut_slice(),
+        )
     }
 
     fn root_of(&self, parameter: f64, target: &Candidate) -> Result<Option<Root>, AnalysisError> {
-        iterate_one(self, parameter, target, SETTINGS)
+        self.at(
+            parameter,
+            |p| iterate_one(p, parameter, target, SETTINGS),
+            |r| r.as_mut_slice(),
+        )
     }
 }

@@ -1,130 +1,25 @@
 //! The p method for state-space models (eqs. 3-71..3-74, 3-128..3-130,
-//! 3-171..3-173): the roots p = σ + iω of ẋ = A x at each speed, with
-//! damping g = 2σ/|ω|.
-//!
-//! A theory supplies its augmentation as
-//!   M q̈ + C q̇ + K q + D z = 0                      (structure with loads)
-//!   M_z q̈ + C_z q̇ + K_z q + E_z ż + G_z z = 0      (aerodynamic states z)
-//! (lag states B₁, B₂ for Wagner, inflow states for the inflow models). With
-//! x = [q, q̇, z] and q̈ eliminated from the second line,
-//!   A = [ 0 I 0 ; −M⁻¹K −M⁻¹C −M⁻¹D ; E_z⁻¹(M_z M⁻¹K − K_z)  E_z⁻¹(M_z M⁻¹C − C_z)  E_z⁻¹(M_z M⁻¹D − G_z) ].
+//! 3-171..3-173): the roots p = σ + iω of ẋ = A x at each sweep point
+//! ([`StateSpace::system_matrix`]), with damping g = 2σ/|ω|.
 
-use super::{Root, RootSolver};
+use super::{Plant, Root, RootSolver};
+use crate::aero::{StateSpace, StateSpaceAero};
 use crate::error::AnalysisError;
 use crate::linalg;
 use faer::{c64, Mat};
 
-/// A state-space aeroelastic model at one flight condition.
-#[derive(Clone, Debug)]
-pub struct StateSpace {
-    pub m: Mat<f64>,
-    pub c: Mat<f64>,
-    pub k: Mat<f64>,
-    pub d: Mat<f64>,
-    pub mz: Mat<f64>,
-    pub cz: Mat<f64>,
-    pub kz: Mat<f64>,
-    pub ez: Mat<f64>,
-    pub gz: Mat<f64>,
-}
-
-/// A time-domain theory: its state-space model at a speed.
-pub trait StateSpaceAero: Sync {
-    fn model(&self, speed: f64) -> Result<StateSpace, AnalysisError>;
-}
-
-impl StateSpace {
-    /// The first-order system matrix A of ẋ = A x.
-    pub fn system_matrix(&self) -> Result<Mat<f64>, AnalysisError> {
-        let n = self.m.nrows();
-        let nz = self.ez.nrows();
-        let singular =
-            |what: &str, e: linalg::LinalgError| AnalysisError(format!("{what} is singular ({e})"));
-        let minv = |b: &Mat<f64>| {
-            linalg::solve_real(self.m.as_ref(), b.as_ref())
-                .map_err(|e| singular("the mass matrix", e))
-        };
-        let mk = minv(&self.k)?;
-        let mc = minv(&self.c)?;
-        let md = if nz > 0 {
-            minv(&self.d)?
-        } else {
-            Mat::zeros(n, 0)
-        };
-        let mut a = Mat::<f64>::zeros(2 * n + nz, 2 * n + nz);
-        for i in 0..n {
-            a[(i, n + i)] = 1.0;
-            for j in 0..n {
-                a[(n + i, j)] = -mk[(i, j)];
-                a[(n + i, n + j)] = -mc[(i, j)];
-            }
-            for j in 0..nz {
-                a[(n + i, 2 * n + j)] = -md[(i, j)];
-            }
-        }
-        if nz > 0 {
-            let diff = |x: &Mat<f64>, y: &Mat<f64>| {
-                let p = linalg::product(self.mz.as_ref(), x.as_ref());
-                Mat::<f64>::from_fn(nz, x.ncols(), |i, j| p[(i, j)] - y[(i, j)])
-            };
-            let (rk, rc, rd) = (
-                diff(&mk, &self.kz),
-                diff(&mc, &self.cz),
-                diff(&md, &self.gz),
-            );
-            let ez = |b: &Mat<f64>| {
-                linalg::solve_real(self.ez.as_ref(), b.as_ref())
-                    .map_err(|e| singular("the aerodynamic-state matrix E_z", e))
-            };
-            let (zk, zc, zd) = (ez(&rk)?, ez(&rc)?, ez(&rd)?);
-            for i in 0..nz {
-                for j in 0..n {
-                    a[(2 * n + i, j)] = zk[(i, j)];
-                    a[(2 * n + i, n + j)] = zc[(i, j)];
-                }
-                for j in 0..nz {
-                    a[(2 * n + i, 2 * n + j)] = zd[(i, j)];
-                }
-            }
-        }
-        Ok(a)
-    }
-}
-
-impl StateSpace {
-    /// The static aeroelastic stiffness K − D G_z⁻¹ K_z (the states at rest):
-    /// a real root of A crosses zero where it becomes singular (divergence).
-    pub fn static_stiffness(&self) -> Result<Mat<f64>, AnalysisError> {
-        let n = self.k.nrows();
-        if self.gz.nrows() == 0 {
-            return Ok(self.k.clone());
-        }
-        let z = linalg::solve_real(self.gz.as_ref(), self.kz.as_ref()).map_err(|e| {
-            AnalysisError(format!(
-                "the aerodynamic-state matrix G_z is singular ({e})"
-            ))
-        })?;
-        let dz = linalg::product(self.d.as_ref(), z.as_ref());
-        Ok(Mat::from_fn(n, n, |i, j| self.k[(i, j)] - dz[(i, j)]))
-    }
-}
-
-/// Roots with ω ≥ 0 of ẋ = A x for a state vector whose first n entries are q.
-pub fn state_roots(
-    a: &Mat<f64>,
-    n: usize,
-    speed: f64,
-    half_chord: f64,
-) -> Result<Vec<Root>, AnalysisError> {
+/// Roots with ω ≥ 0 of ẋ = A x for a state vector whose first n entries are
+/// q, at sweep parameter `parameter`.
+pub fn state_roots(a: &Mat<f64>, n: usize, parameter: f64) -> Result<Vec<Root>, AnalysisError> {
     let eig = linalg::eig_real(a.as_ref())
-        .map_err(|e| AnalysisError(format!("the eigenproblem at {speed:.4} failed ({e})")))?;
+        .map_err(|e| AnalysisError(format!("the eigenproblem at {parameter:.4} failed ({e})")))?;
     let mut roots = Vec::new();
     for (i, p) in eig.values.iter().enumerate() {
         if p.im < 0.0 {
             continue;
         }
         let shape: Vec<c64> = (0..n).map(|r| eig.vectors[(r, i)]).collect();
-        roots.push(Root::from_p(*p, shape, speed, half_chord));
+        roots.push(Root::from_p(*p, shape, parameter));
     }
     Ok(roots)
 }
@@ -134,8 +29,7 @@ pub fn second_order_roots(
     m: &Mat<f64>,
     c: &Mat<f64>,
     k: &Mat<f64>,
-    speed: f64,
-    half_chord: f64,
+    parameter: f64,
 ) -> Result<Vec<Root>, AnalysisError> {
     let n = m.nrows();
     let s = StateSpace {
@@ -149,27 +43,44 @@ pub fn second_order_roots(
         ez: Mat::zeros(0, 0),
         gz: Mat::zeros(0, 0),
     };
-    state_roots(&s.system_matrix()?, n, speed, half_chord)
+    state_roots(&s.system_matrix()?, n, parameter)
 }
 
 /// The p method over any state-space theory.
 pub struct PMethod<'a> {
+    pub plant: &'a dyn Plant,
     pub aero: &'a dyn StateSpaceAero,
-    pub reference_half_chord: f64,
 }
 
 impl RootSolver for PMethod<'_> {
     fn roots(
         &self,
-        speed: f64,
+        parameter: f64,
         _hint: Option<&[Option<Root>]>,
     ) -> Result<Vec<Root>, AnalysisError> {
-        let model = self.aero.model(speed)?;
-        state_roots(
-            &model.system_matrix()?,
-            model.m.nrows(),
-            speed,
-            self.reference_half_chord,
-        )
+        let at = self.plant.operating(parameter);
+        let model = self.aero.model(&self.plant.structure(&at), &at)?;
+        let mut roots = state_roots(&model.system_matrix()?, model.m.nrows(), parameter)?;
+        self.plant.place(&at, &mut roots);
+        Ok(roots)
+    }
+}
+
+impl Root {
+    /// The root of p = σ + iω at a sweep parameter (k is the plant's to set).
+    pub(crate) fn from_p(p: c64, shape: Vec<c64>, parameter: f64) -> Root {
+        let omega = p.im.abs();
+        Root {
+            speed: parameter,
+            frequency: omega,
+            damping: if omega > 0.0 {
+                2.0 * p.re / omega
+            } else {
+                f64::INFINITY.copysign(p.re)
+            },
+            sigma: Some(p.re),
+            reduced_frequency: None,
+            shape,
+        }
     }
 }

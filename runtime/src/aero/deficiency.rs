@@ -1,0 +1,54 @@
+//! The lift deficiency function of the strip theories: Theodorsen's C(k)
+//! (eq. 2-8) or Loewy's returning-wake C(k, h, m) (eqs. 2-9, 2-10).
+
+use super::loewy::{self, loewy};
+use super::theodorsen::theodorsen;
+use crate::section::Section;
+use faer::c64;
+use std::f64::consts::PI;
+
+#[derive(Clone, Copy, Debug)]
+pub enum Deficiency {
+    /// C(k), eq. 2-8.
+    Theodorsen,
+    /// C(k, h, m), eqs. 2-9, 2-10.
+    Loewy {
+        /// λ = v/(ΩR).
+        inflow_ratio: f64,
+        /// R, m.
+        radius: f64,
+        /// Q.
+        blades: u32,
+        /// m held fixed, or None for m = ω/(QΩ).
+        frequency_ratio: Option<f64>,
+    },
+}
+
+impl Deficiency {
+    /// Loewy's wake spacing h = 2πλΩR/(ΩbQ) = 2πλR/(bQ) (eq. 2-10) of a section.
+    pub fn wake_spacing(inflow_ratio: f64, radius: f64, half_chord: f64, blades: u32) -> f64 {
+        2.0 * PI * inflow_ratio * radius / (half_chord * f64::from(blades))
+    }
+
+    /// m of eq. 2-10: fixed, or ω/(QΩ).
+    pub fn frequency_ratio(fixed: Option<f64>, omega: f64, rotor_speed: f64, blades: u32) -> f64 {
+        fixed.unwrap_or_else(|| loewy::frequency_ratio(omega, rotor_speed, blades))
+    }
+
+    /// C at local reduced frequency k on a section, for motion at ω and rotor speed Ω.
+    pub fn eval(&self, k: f64, section: &Section, omega: f64, rotor_speed: f64) -> c64 {
+        match *self {
+            Deficiency::Theodorsen => theodorsen(k),
+            Deficiency::Loewy {
+                inflow_ratio,
+                radius,
+                blades,
+                frequency_ratio,
+            } => {
+                let h = Self::wake_spacing(inflow_ratio, radius, section.half_chord(), blades);
+                let m = Self::frequency_ratio(frequency_ratio, omega, rotor_speed, blades);
+                loewy(k, h, m)
+            }
+        }
+    }
+}

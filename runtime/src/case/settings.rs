@@ -1,0 +1,296 @@
+//! The settings of a flutter analysis, validated once: the method, the
+//! sweep in SI units and, per theory, a typed value holding exactly the keys
+//! that theory reads. Every rule that spans keys (a method that needs a
+//! rotor, a state count of Table 3.1, a hover-only theory in forward flight)
+//! is checked here, so each bad value is reported with its key, and with its
+//! line when the key is in the file. Command-line options reach these keys
+//! as `--set` overrides, so one rule covers the file and the command line.
+
+use super::{Case, Kind, Method, Sweep, SweepVariable};
+use crate::error::InputError;
+use crate::operating::rpm_to_rad_s;
+
+/// Default number of Peters–He states (a Table 3.1 total).
+pub const PETERS_HE_DEFAULT_STATES: usize = 21;
+
+/// Default number of Peters 2-D inflow states: the most accurate closed-form
+/// model (see `aero::peters_2d`).
+pub const PETERS_2D_DEFAULT_STATES: usize = 8;
+
+/// The most Peters 2-D states accepted: with the closed-form bₙ the model
+/// diverges from Theodorsen beyond N = 10 and is unstable from N = 16.
+pub const PETERS_2D_MAX_STATES: usize = 15;
+
+/// How a Peters–He state set is chosen (Table 3.1): by its total, or by the
+/// highest harmonic and polynomial order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PetersHeStates {
+    Total(usize),
+    Harmonics { harmonics: u32, order: u32 },
+}
+
+/// The state totals of Table 3.1 (max harmonic = max radial power = N,
+/// total (N+1)(N+2)/2) that the generated kernels support: 1, 3, 6, …
+pub fn peters_he_totals() -> Vec<usize> {
+    (0..=kernels::peters_he::MAX_ORDER as usize)
+        .map(|n| (n + 1) * (n + 2) / 2)
+        .collect()
+}
+
+/// What one theory reads from the case.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum TheorySettings {
+    /// Theodorsen's C(k) in strip theory.
+    Theodorsen,
+    /// Loewy's C(k, h, m): λ (wake spacing h, eq. 2-10) and m held fixed, or
+    /// None for m = ω/(QΩ).
+    Loewy {
+        inflow_ratio: f64,
+        frequency_ratio: Option<f64>,
+    },
+    /// Wagner/Jones lag states; an aspect ratio adds eq. 2-15's lift slope.
+    Wagner { aspect_ratio: Option<f64> },
+    /// Peters' 2-D inflow with N states.
+    Peters2d { states: usize },
+    /// Pitt–Peters 3-state inflow with steady through-flow λ.
+    PittPeters { inflow_ratio: f64 },
+    /// Peters–He finite-state wake.
+    PetersHe {
+        states: PetersHeStates,
+        inflow_ratio: f64,
+    },
+}
+
+/// A flutter analysis's validated settings.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FlutterSettings {
+    pub method: Method,
+    pub theory: TheorySettings,
+    pub sweep: Sweep,
+    /// The sweep bounds in SI (rad/s for a rotor-speed sweep).
+    pub from: f64,
+    pub to: f64,
+    /// U∞, m/s, of a rotor-speed sweep (0 otherwise).
+    pub forward_speed: f64,
+    /// Keys the analysis ignores, in words.
+    pub warnings: Vec<String>,
+}
+
+impl FlutterSettings {
+    /// Validates the flutter settings of a case.
+    pub fn of(case: &Case) -> Result<FlutterSettings, InputError> {
+        let bad = |key: &str, msg: String| InputError::new(&case.file, Some(key), None, msg);
+        let a = &case.analysis;
+        let method = a.method;
+        let sweep = case.sweep.ok_or_else(|| {
+            bad(
+                "sweep",
+                "a flutter analysis needs a [sweep] table (variable, from, to, points)".into(),
+            )
+        })?;
+        let rotor = matches!(case.kind, Kind::Rotor { .. });
+        let mut warnings = Vec::new();
+        let (from, to) = match sweep.variable {
+            SweepVariable::RotorSpeed => (rpm_to_rad_s(sweep.from), rpm_to_rad_s(sweep.to)),
+            _ => (sweep.from, sweep.to),
+        };
+        if sweep.variable == SweepVariable::RotorSpeed && from <= 0.0 {
+            return Err(bad("sweep.from", "must be positive for a rotor-speed flutter sweep (the aerodynamics of a blade at rest vanish)".into()));
+        }
+        let inflow_ratio = a.inflow_ratio.unwrap_or(0.0);
+        if rotor && inflow_ratio < 0.0 {
+            return Err(bad(
+                "analysis.inflow_ratio",
+                format!("must not be negative, not {inflow_ratio} (λ = v/(ΩR) is the steady flow down through the disk; a wake above the rotor is not modelled)"),
+            ));
+        }
+        let forward_speed = match sweep.variable {
+            SweepVariable::RotorSpeed => a.forward_speed.unwrap_or(0.0),
+            _ => {
+                if rotor && a.forward_speed.is_some() {
+                    warnings.push(
+                        "analysis.forward_speed is ignored: the sweep is over the forward speed"
+                            .to_string(),
+                    );
+                }
+                0.0
+            }
+        };
+        if forward_speed < 0.0 {
+            return Err(bad(
+                "analysis.forward_speed",
+                format!("must not be negative, not {forward_speed}"),
+            ));
+        }
+        let theory = match method {
+            Method::TheodorsenK | Method::TheodorsenPk => TheorySettings::Theodorsen,
+            Method::LoewyK => {
+                if !rotor {
+                    return Err(bad("analysis.method", "loewy-k applies to a rotor (structure.kind = \"rotor\"): Loewy's returning wake needs a rotor speed".into()));
+                }
+                if sweep.variable == SweepVariable::ForwardSpeed || forward_speed != 0.0 {
+                    return Err(bad("analysis.method", "loewy-k applies to hover only (section 4.2): sweep the rotor speed with analysis.forward_speed = 0".into()));
+                }
+                TheorySettings::Loewy {
+                    inflow_ratio,
+                    frequency_ratio: a.frequency_ratio,
+                }
+            }
+            Method::WagnerP => TheorySettings::Wagner {
+                aspect_ratio: a.aspect_ratio,
+            },
+            Method::Peters2dP => {
+                let n = a.states.unwrap_or(PETERS_2D_DEFAULT_STATES);
+                if n > PETERS_2D_MAX_STATES {
+                    return Err(bad(
+                        "analysis.states",
+                        format!("Peters 2-D inflow with {n} states: with the closed-form b_n the model diverges from Theodorsen beyond N = 10 and is unstable from N = 16; at most {PETERS_2D_MAX_STATES} states are accepted (use 6-10)"),
+                    ));
+                }
+                TheorySettings::Peters2d { states: n }
+            }
+            Method::PittPetersP => TheorySettings::PittPeters { inflow_ratio },
+            Method::PetersHeP => {
+                let states = match (a.harmonics, a.order) {
+                    (Some(harmonics), Some(order)) => {
+                        if a.states.is_some() {
+                            warnings.push("analysis.states is ignored: analysis.harmonics and analysis.order select the Peters–He states".to_string());
+                        }
+                        PetersHeStates::Harmonics { harmonics, order }
+                    }
+                    _ => {
+                        let n = a.states.unwrap_or(PETERS_HE_DEFAULT_STATES);
+                        let totals = peters_he_totals();
+                        if !totals.contains(&n) {
+                            let list: Vec<String> = totals.iter().map(|t| t.to_string()).collect();
+                            return Err(bad(
+                                "analysis.states",
+                                format!(
+                                    "Peters–He: {n} is not a state total of Table 3.1; valid totals are {}",
+                                    list.join(", ")
+                                ),
+                            ));
+                        }
+                        PetersHeStates::Total(n)
+                    }
+                };
+                TheorySettings::PetersHe {
+                    states,
+                    inflow_ratio,
+                }
+            }
+        };
+        Ok(FlutterSettings {
+            method,
+            theory,
+            sweep,
+            from,
+            to,
+            forward_speed,
+            warnings,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::case::{self, Override};
+    use std::path::Path;
+
+    const BLADE: &str = "[structure]\nkind = \"rotor\"\nlength = 6\nblades = 4\n\
+                         rotor_speed_rpm = 200\n[structure.section]\nmass_per_length = 10\n\
+                         chord = 0.4\ncg_offset = 0.02\npolar_inertia = 0.2\nei = 1e5\n\
+                         gj = 1e4\nelastic_axis = -0.4\n[sweep]\nvariable = \"rotor_speed\"\n\
+                         from = 100\nto = 300\npoints = 5\n";
+
+    fn settings(sets: &[&str]) -> Result<FlutterSettings, InputError> {
+        let overrides: Vec<_> = sets.iter().map(|s| Override::parse(s).unwrap()).collect();
+        FlutterSettings::of(&case::parse(Path::new("b.toml"), BLADE, &overrides).unwrap())
+    }
+
+    fn key_of(sets: &[&str]) -> String {
+        settings(sets).unwrap_err().key.unwrap_or_default()
+    }
+
+    #[test]
+    fn defaults_per_theory() {
+        let s = settings(&["analysis.method=\"peters-he-p\""]).unwrap();
+        assert_eq!(
+            s.theory,
+            TheorySettings::PetersHe {
+                states: PetersHeStates::Total(21),
+                inflow_ratio: 0.0
+            }
+        );
+        assert!((s.from - rpm_to_rad_s(100.0)).abs() < 1e-12);
+        let s = settings(&["analysis.method=\"peters-2d-p\""]).unwrap();
+        assert_eq!(s.theory, TheorySettings::Peters2d { states: 8 });
+        assert_eq!(settings(&[]).unwrap().theory, TheorySettings::Theodorsen);
+    }
+
+    #[test]
+    fn each_rule_names_its_key() {
+        for (sets, key) in [
+            (
+                &["analysis.method=\"peters-he-p\"", "analysis.states=7"][..],
+                "analysis.states",
+            ),
+            (
+                &["analysis.method=\"peters-2d-p\"", "analysis.states=16"][..],
+                "analysis.states",
+            ),
+            (
+                &["analysis.method=\"loewy-k\"", "analysis.forward_speed=5"][..],
+                "analysis.method",
+            ),
+            (&["analysis.inflow_ratio=-0.1"][..], "analysis.inflow_ratio"),
+            (&["analysis.forward_speed=-1"][..], "analysis.forward_speed"),
+            (&["sweep.from=0"][..], "sweep.from"),
+        ] {
+            assert_eq!(key_of(sets), key, "{sets:?}");
+        }
+    }
+
+    #[test]
+    fn harmonics_and_order_win_over_a_total_with_a_warning() {
+        let s = settings(&[
+            "analysis.method=\"peters-he-p\"",
+            "analysis.states=6",
+            "analysis.harmonics=3",
+            "analysis.order=3",
+        ])
+        .unwrap();
+        assert_eq!(
+            s.theory,
+            TheorySettings::PetersHe {
+                states: PetersHeStates::Harmonics {
+                    harmonics: 3,
+                    order: 3
+                },
+                inflow_ratio: 0.0
+            }
+        );
+        assert_eq!(s.warnings.len(), 1);
+    }
+
+    #[test]
+    fn a_wing_has_no_loewy_and_needs_a_sweep() {
+        let wing = "[structure]\nkind = \"wing\"\nlength = 2\n[structure.section]\n\
+                    mass_per_length = 10\nchord = 0.4\ncg_offset = 0.02\npolar_inertia = 0.5\n\
+                    ei = 1e4\ngj = 1e3\nelastic_axis = -0.2\n";
+        let c = case::parse(Path::new("w.toml"), wing, &[]).unwrap();
+        assert_eq!(
+            FlutterSettings::of(&c).unwrap_err().key.as_deref(),
+            Some("sweep")
+        );
+        let with_sweep = format!(
+            "{wing}[analysis]\nmethod = \"loewy-k\"\n[sweep]\nvariable = \"airspeed\"\nfrom = 1\nto = 2\npoints = 2\n"
+        );
+        let c = case::parse(Path::new("w.toml"), &with_sweep, &[]).unwrap();
+        assert_eq!(
+            FlutterSettings::of(&c).unwrap_err().key.as_deref(),
+            Some("analysis.method")
+        );
+    }
+}

@@ -1,0 +1,338 @@
+//! The validated flutter problem: a structure along a sweep of operating
+//! points, one theory, one solver, and the modes tracking starts from. It
+//! holds the one `Method → (theory, solver)` factory; the executor
+//! ([`crate::flutter`]) runs it.
+//!
+//! A wing is a blade at Ω = 0: an airspeed sweep is a sweep of U∞ at Ω = 0,
+//! a hover sweep one of Ω at U∞ = `analysis.forward_speed`, a forward-flight
+//! sweep one of U∞ at Ω0. The structure depends on Ω (eqs. 4-11..4-18): it
+//! is assembled once where Ω is fixed, at each point where Ω is swept.
+
+use crate::aero::deficiency::Deficiency;
+use crate::aero::dynamic_inflow::{InflowKind, InflowTheory};
+use crate::aero::finite_state::FiniteStateTheory;
+use crate::aero::strip::StripTheory;
+use crate::aero::{peters_2d, wagner, Theory};
+use crate::case::{FlutterSettings, Kind, Method, SweepVariable, TheorySettings};
+use crate::error::{AnalysisError, Error, InputError};
+use crate::model::Model;
+use crate::modes::natural_modes;
+use crate::operating::{rad_s_to_rpm, Operating};
+use crate::solver::k_method::KMethod;
+use crate::solver::modified_k::ModifiedK;
+use crate::solver::p_method::PMethod;
+use crate::solver::pk_method::PkMethod;
+use crate::solver::{Plant, Root, RootSolver, StartModes};
+use crate::structure::Structure;
+use faer::Mat;
+use std::borrow::Cow;
+
+/// Number of structural modes tracked.
+pub const TRACKED_MODES: usize = 6;
+
+/// The solvers (`crate::solver`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SolverKind {
+    /// The k method over the reduced velocity 1/k (eqs. 3-33..3-35).
+    K,
+    /// The modified k method of a rotating blade (section 4.2).
+    ModifiedK,
+    /// The p-k method.
+    Pk,
+    /// The p method on a state-space theory.
+    P,
+}
+
+/// The sweep parameter → the operating point.
+#[derive(Clone, Copy, Debug)]
+pub struct Schedule {
+    pub variable: SweepVariable,
+    /// Ω0, rad/s: the rotor speed of a forward-speed sweep (0 for a wing).
+    pub nominal_rotor_speed: f64,
+    /// U∞, m/s: the forward speed of a rotor-speed sweep.
+    pub forward_speed: f64,
+}
+
+impl Schedule {
+    pub fn at(&self, parameter: f64) -> Operating {
+        match self.variable {
+            SweepVariable::Airspeed => Operating::wing(parameter),
+            SweepVariable::RotorSpeed => Operating::rotor(parameter, self.forward_speed),
+            SweepVariable::ForwardSpeed => {
+                Operating::rotor(self.nominal_rotor_speed, parameter)
+            }
+        }
+    }
+
+    /// A physical sweep point in words.
+    pub fn describe(&self, parameter: f64) -> String {
+        match self.variable {
+            SweepVariable::Airspeed => format!("{parameter:.2} m/s"),
+            SweepVariable::ForwardSpeed => format!("U∞ = {parameter:.3} m/s"),
+            SweepVariable::RotorSpeed => format!("Ω = {:.3} rpm", rad_s_to_rpm(parameter)),
+        }
+    }
+}
+
+/// A flutter problem ready to solve.
+pub struct FlutterProblem<'a> {
+    pub model: &'a Model<'a>,
+    pub settings: FlutterSettings,
+    pub theory: Theory<'a>,
+    pub solver: SolverKind,
+    pub schedule: Schedule,
+    pub start: StartModes,
+    /// b_ref, m: the span-average half chord that defines k.
+    pub reference_half_chord: f64,
+    /// The structure where Ω is the same at every sweep point.
+    fixed: Option<Structure>,
+}
+
+/// The one factory: a method's theory and solver for a structure.
+fn method<'a>(
+    model: &'a Model<'a>,
+    settings: &FlutterSettings,
+) -> Result<(Theory<'a>, SolverKind), InputError> {
+    let case = model.case;
+    let (radius, blades, rotating) = match case.kind {
+        Kind::Wing => (case.span.tip, 1, false),
+        Kind::Rotor { blades, .. } => (case.span.tip, blades, true),
+    };
+    let harmonic = |d| Theory::Harmonic(Box::new(StripTheory::new(model, d)));
+    let finite_state = |states| Theory::StateSpace(Box::new(FiniteStateTheory { model, states }));
+    let inflow = |kind, inflow_ratio| {
+        Theory::StateSpace(Box::new(InflowTheory::new(model, kind, inflow_ratio)))
+    };
+    let theory = match settings.theory {
+        TheorySettings::Theodorsen => harmonic(Deficiency::Theodorsen),
+        TheorySettings::Loewy {
+            inflow_ratio,
+            frequency_ratio,
+        } => harmonic(Deficiency::Loewy {
+            inflow_ratio,
+            radius,
+            blades,
+            frequency_ratio,
+        }),
+        TheorySettings::Wagner { aspect_ratio } => {
+            finite_state(wagner::jones_states(aspect_ratio))
+        }
+        TheorySettings::Peters2d { states } => {
+            finite_state(peters_2d::section_states(states).map_err(|m| {
+                InputError::new(&case.file, Some("analysis.states"), None, m)
+            })?)
+        }
+        TheorySettings::PittPeters { inflow_ratio } => {
+            inflow(InflowKind::PittPeters, inflow_ratio)
+        }
+        TheorySettings::PetersHe {
+            states,
+            inflow_ratio,
+        } => inflow(InflowKind::PetersHe(states), inflow_ratio),
+    };
+    let solver = match settings.method {
+        Method::TheodorsenK if !rotating => SolverKind::K,
+        Method::TheodorsenK | Method::LoewyK => SolverKind::ModifiedK,
+        Method::TheodorsenPk => SolverKind::Pk,
+        Method::WagnerP | Method::Peters2dP | Method::PittPetersP | Method::PetersHeP => {
+            SolverKind::P
+        }
+    };
+    Ok((theory, solver))
+}
+
+impl<'a> FlutterProblem<'a> {
+    /// The problem of a model with validated settings.
+    pub fn new(model: &'a Model<'a>, settings: FlutterSettings) -> Result<Self, Error> {
+        let (theory, solver) = method(model, &settings)?;
+        let schedule = Schedule {
+            variable: settings.sweep.variable,
+            nominal_rotor_speed: model.nominal_rotor_speed(),
+            forward_speed: settings.forward_speed,
+        };
+        let fixed = (schedule.variable != SweepVariable::RotorSpeed)
+            .then(|| model.structure(schedule.at(settings.from).rotor_speed));
+        let mut problem = FlutterProblem {
+            model,
+            settings,
+            theory,
+            solver,
+            schedule,
+            start: StartModes::from_modes(&[], 0),
+            reference_half_chord: reference_half_chord(model),
+            fixed,
+        };
+        let first = problem.schedule.at(problem.settings.from);
+        problem.start =
+            StartModes::from_modes(&natural_modes(&problem.structure(&first))?, TRACKED_MODES);
+        Ok(problem)
+    }
+
+    /// The sweep parameters: reduced velocities 1/k for the k method,
+    /// otherwise the sweep variable in SI.
+    pub fn parameters(&self) -> Vec<f64> {
+        let s = &self.settings;
+        if self.solver == SolverKind::K {
+            // Reduced velocities 1/k covering every tracked mode over [from, to].
+            let b = self.reference_half_chord;
+            let w_hi = self.start.frequencies.last().copied().unwrap_or(1.0) * 1.5;
+            let w_lo = self.start.frequencies[0] * 0.5;
+            let lo = above_zero(s.from, s.to) / (b * w_hi);
+            let hi = s.to / (b * w_lo);
+            geomspace(lo, hi, s.sweep.points.max(2) * 2)
+        } else {
+            linspace(s.from, s.to, s.sweep.points)
+        }
+    }
+
+    /// A sweep parameter (of [`Self::parameters`]) in words.
+    pub fn describe(&self, parameter: f64) -> String {
+        if self.solver == SolverKind::K {
+            format!("1/k = {parameter:.4}")
+        } else {
+            self.schedule.describe(parameter)
+        }
+    }
+
+    /// The solver the factory chose, over this problem and its theory.
+    pub fn root_solver(&self) -> Result<Box<dyn RootSolver + '_>, AnalysisError> {
+        Ok(match (self.solver, &self.theory) {
+            (SolverKind::K, Theory::Harmonic(aero)) => Box::new(KMethod {
+                plant: self,
+                aero: aero.as_ref(),
+                reference_half_chord: self.reference_half_chord,
+            }),
+            (SolverKind::ModifiedK, Theory::Harmonic(aero)) => Box::new(ModifiedK {
+                plant: self,
+                aero: aero.as_ref(),
+            }),
+            (SolverKind::Pk, Theory::Harmonic(aero)) => Box::new(PkMethod {
+                plant: self,
+                aero: aero.as_ref(),
+            }),
+            (SolverKind::P, Theory::StateSpace(aero)) => Box::new(PMethod {
+                plant: self,
+                aero: aero.as_ref(),
+            }),
+            (solver, _) => {
+                return Err(AnalysisError(format!(
+                    "{}: the {solver:?} solver does not take this theory",
+                    self.settings.method.name()
+                )))
+            }
+        })
+    }
+
+    /// The static aeroelastic stiffness at a physical sweep point (for
+    /// divergence): K − Re F(0) of a harmonic theory, the state-space
+    /// model's with its states at rest otherwise.
+    pub fn static_stiffness(&self, parameter: f64) -> Result<Mat<f64>, AnalysisError> {
+        let at = self.schedule.at(parameter);
+        let s = self.structure(&at);
+        match &self.theory {
+            Theory::Harmonic(aero) => {
+                let k = &s.stiffness;
+                let f = aero.force(0.0, &at);
+                Ok(Mat::from_fn(k.nrows(), k.ncols(), |i, j| {
+                    k[(i, j)] - f[(i, j)].re
+                }))
+            }
+            Theory::StateSpace(aero) => aero.model(&s, &at)?.static_stiffness(),
+        }
+    }
+
+    /// The theory's warning on a flutter point, if any.
+    pub fn caveat(&self, speed: f64, frequency: f64) -> Option<String> {
+        match &self.theory {
+            Theory::Harmonic(aero) => aero.caveat(frequency, &self.schedule.at(speed)),
+            Theory::StateSpace(_) => None,
+        }
+    }
+}
+
+impl Plant for FlutterProblem<'_> {
+    fn operating(&self, parameter: f64) -> Operating {
+        self.schedule.at(parameter)
+    }
+
+    fn structure(&self, at: &Operating) -> Cow<'_, Structure> {
+        match &self.fixed {
+            Some(s) => Cow::Borrowed(s),
+            None => Cow::Owned(self.model.structure(at.rotor_speed)),
+        }
+    }
+
+    fn start(&self) -> &StartModes {
+        &self.start
+    }
+
+    /// k = b_ref ω / U at three-quarter radius (U∞ on a wing).
+    fn place(&self, at: &Operating, roots: &mut [Root]) {
+        let u = at.reference_speed(self.model.case.span.tip);
+        for r in roots {
+            r.reduced_frequency = (u > 0.0).then(|| self.reference_half_chord * r.frequency / u);
+        }
+    }
+}
+
+/// The half chord that defines k: the span average ∫ b dr / L.
+pub fn reference_half_chord(model: &Model) -> f64 {
+    let s = &model.case.span;
+    s.segments
+        .iter()
+        .map(|g| g.section.half_chord() * (g.to - g.from))
+        .sum::<f64>()
+        / s.length()
+}
+
+/// The start of a scan over [from, to]: `from`, or just above zero where
+/// the sweep starts at rest (the aerodynamic states of the p-type models
+/// decouple there, and 1/k = 0 has no k-method problem).
+pub fn above_zero(from: f64, to: f64) -> f64 {
+    if from > 0.0 {
+        from
+    } else {
+        1e-3 * to
+    }
+}
+
+pub fn linspace(a: f64, b: f64, n: usize) -> Vec<f64> {
+    (0..n)
+        .map(|i| a + (b - a) * i as f64 / (n.max(2) - 1) as f64)
+        .collect()
+}
+
+fn geomspace(a: f64, b: f64, n: usize) -> Vec<f64> {
+    let (la, lb) = (a.ln(), b.ln());
+    (0..n)
+        .map(|i| (la + (lb - la) * i as f64 / (n.max(2) - 1) as f64).exp())
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::case::{self, Method, Override};
+    use crate::flutter::analyse;
+    use std::path::Path;
+
+    const BLADE: &str = "title = \"t\"\n[structure]\nkind = \"rotor\"\nlength = 6.0\nroot = 0.3\nflap = \"clamped\"\nblades = 4\nrotor_speed_rpm = 200.0\n[structure.section]\nmass_per_length = 10.0\nchord = 0.4\ncg_offset = 0.02\npolar_inertia = 0.2\nei = 1e5\ngj = 1e4\nelastic_axis = -0.4\n[expansion]\nbasis = \"legendre\"\nbending_terms = 6\ntorsion_terms = 6\n[sweep]\nvariable = \"rotor_speed\"\nfrom = 100.0\nto = 900.0\npoints = 17\n";
+
+    fn flutter_speed(method: Method) -> f64 {
+        let set = Override::parse(&format!("analysis.method=\"{}\"", method.name())).unwrap();
+        let c = case::parse(Path::new("t.toml"), BLADE, &[set]).expect("valid case");
+        let a = analyse(&c).expect("the analysis runs");
+        a.flutter.first().expect("a flutter point").speed
+    }
+
+    /// The modified k method and the p-k method on the same loads agree at
+    /// the flutter point, where both are exact (g = 0, σ = 0).
+    #[test]
+    fn modified_k_and_pk_agree_on_a_rotor() {
+        let k = flutter_speed(Method::TheodorsenK);
+        let pk = flutter_speed(Method::TheodorsenPk);
+        assert!(
+            (k / pk - 1.0).abs() < 1e-4,
+            "modified k {k} vs p-k {pk} rad/s"
+        );
+    }
+}
