@@ -1,8 +1,8 @@
 //! Rotor flutter benchmarks: the Couch Peters–He 55-state hover analysis and
 //! the Loewy modified-k hover sweep (cases/couch.toml, 31 rotor speeds).
 
-use aeroflutter::case;
-use aeroflutter::flutter::{analyse, Method};
+use aeroflutter::case::{self, Method};
+use aeroflutter::flutter::analyse;
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::path::PathBuf;
 
@@ -14,15 +14,26 @@ fn couch() -> case::Case {
     }
 }
 
+/// The Couch case with a method and a state count, as --method and --states set them.
+fn couch_with(method: Method, states: Option<usize>) -> case::Case {
+    let mut c = couch();
+    c.analysis.method = method;
+    c.analysis.states = states.or(c.analysis.states);
+    c
+}
+
 fn rotor(c: &mut Criterion) {
-    let case = couch();
+    let (he, loewy) = (
+        couch_with(Method::PetersHeP, Some(55)),
+        couch_with(Method::LoewyK, None),
+    );
     let mut g = c.benchmark_group("couch-hover");
     g.sample_size(10);
     g.bench_function("peters-he-p 55 states", |b| {
-        b.iter(|| analyse(&case, Method::PetersHeP, Some(55)).map(|a| a.flutter.len()))
+        b.iter(|| analyse(&he).map(|a| a.flutter.len()))
     });
     g.bench_function("loewy-k m = 0.25", |b| {
-        b.iter(|| analyse(&case, Method::LoewyK, None).map(|a| a.flutter.len()))
+        b.iter(|| analyse(&loewy).map(|a| a.flutter.len()))
     });
     g.finish();
 }

@@ -124,8 +124,8 @@ pub fn natural_modes(s: &Structure) -> Result<Vec<Mode>, AnalysisError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::basis::{Basis, Integrator};
     use crate::case::{self, Override};
-    use crate::model::Model;
     use crate::operating::rpm_to_rad_s;
     use std::path::Path;
 
@@ -135,7 +135,12 @@ mod tests {
             .join("../cases")
             .join(name);
         let case = case::load(&path, &overrides).unwrap();
-        Model::new(&case).unwrap().modes(rpm_to_rad_s(rpm)).unwrap()
+        let s = Structure::assemble(
+            &Integrator::new(&case.span),
+            Basis::for_case(&case),
+            rpm_to_rad_s(rpm),
+        );
+        natural_modes(&s).unwrap()
     }
 
     /// Issue 8, finding 8: at rest the hinged blade's rigid flap mode has no

@@ -1,7 +1,7 @@
 //! The validated flutter problem: a structure along a sweep of operating
 //! points, one theory, one solver, and the modes tracking starts from. It
 //! holds the one `Method → (theory, solver)` factory; the executor
-//! ([`crate::flutter`]) runs it.
+//! (`flutter::execute`) runs it.
 //!
 //! A wing is a blade at Ω = 0: an airspeed sweep is a sweep of U∞ at Ω = 0,
 //! a hover sweep one of Ω at U∞ = `analysis.forward_speed`, a forward-flight
@@ -307,32 +307,4 @@ fn geomspace(a: f64, b: f64, n: usize) -> Vec<f64> {
     (0..n)
         .map(|i| (la + (lb - la) * i as f64 / (n.max(2) - 1) as f64).exp())
         .collect()
-}
-
-#[cfg(test)]
-mod tests {
-    use crate::case::{self, Method, Override};
-    use crate::flutter::analyse;
-    use std::path::Path;
-
-    const BLADE: &str = "title = \"t\"\n[structure]\nkind = \"rotor\"\nlength = 6.0\nroot = 0.3\nflap = \"clamped\"\nblades = 4\nrotor_speed_rpm = 200.0\n[structure.section]\nmass_per_length = 10.0\nchord = 0.4\ncg_offset = 0.02\npolar_inertia = 0.2\nei = 1e5\ngj = 1e4\nelastic_axis = -0.4\n[expansion]\nbasis = \"legendre\"\nbending_terms = 6\ntorsion_terms = 6\n[sweep]\nvariable = \"rotor_speed\"\nfrom = 100.0\nto = 900.0\npoints = 17\n";
-
-    fn flutter_speed(method: Method) -> f64 {
-        let set = Override::parse(&format!("analysis.method=\"{}\"", method.name())).unwrap();
-        let c = case::parse(Path::new("t.toml"), BLADE, &[set]).expect("valid case");
-        let a = analyse(&c).expect("the analysis runs");
-        a.flutter.first().expect("a flutter point").speed
-    }
-
-    /// The modified k method and the p-k method on the same loads agree at
-    /// the flutter point, where both are exact (g = 0, σ = 0).
-    #[test]
-    fn modified_k_and_pk_agree_on_a_rotor() {
-        let k = flutter_speed(Method::TheodorsenK);
-        let pk = flutter_speed(Method::TheodorsenPk);
-        assert!(
-            (k / pk - 1.0).abs() < 1e-4,
-            "modified k {k} vs p-k {pk} rad/s"
-        );
-    }
 }

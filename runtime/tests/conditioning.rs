@@ -4,7 +4,7 @@
 mod common;
 
 use aeroflutter::case::{self, Case, Override};
-use aeroflutter::flutter::TRACKED_MODES;
+use aeroflutter::problem::TRACKED_MODES;
 use aeroflutter::model::Model;
 use common::{case, run, s, stderr};
 

@@ -14,7 +14,7 @@ fn bench(c: &mut Criterion) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../cases/nrel-5mw.toml");
     let case = case::load(&path, &[]).expect("the shipped case loads");
     let basis = Basis::for_case(&case);
-    let omega = aeroflutter::model::rpm_to_rad_s(12.1);
+    let omega = aeroflutter::operating::rpm_to_rad_s(12.1);
     let integrator = Integrator::new(&case.span);
     c.bench_function("nrel M,K generated kernels", |b| {
         b.iter(|| Structure::assemble(black_box(&integrator), basis, omega))

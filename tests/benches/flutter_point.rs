@@ -34,7 +34,7 @@ fn bench(c: &mut Criterion) {
         .expect("regular")
     };
     let a = assemble();
-    let roots = state_roots(&a, n, speed, 0.9144).expect("solvable");
+    let roots = state_roots(&a, n, speed).expect("solvable");
     let previous: Vec<Candidate> = roots
         .iter()
         .take(6)

@@ -1,8 +1,11 @@
 //! Helpers shared by the validation tests.
 #![allow(dead_code)]
 
-use aeroflutter::case::{self, Case, Override};
-use aeroflutter::model::{rpm_to_rad_s, Model};
+use aeroflutter::case::{self, Case, Method, Override};
+use aeroflutter::error::Error;
+use aeroflutter::flutter::{self, FlutterAnalysis};
+use aeroflutter::model::Model;
+use aeroflutter::operating::rpm_to_rad_s;
 use std::path::PathBuf;
 
 /// A shipped case file, by name.
@@ -30,6 +33,21 @@ pub fn frequencies(case: &Case, rpm: f64) -> Vec<f64> {
         .iter()
         .map(|m| m.frequency)
         .collect()
+}
+
+/// The flutter analysis of a case with a method and, where given, a state
+/// count: what `--method` and `--states` set.
+pub fn analyse(
+    case: &Case,
+    method: Method,
+    states: Option<usize>,
+) -> Result<FlutterAnalysis, Error> {
+    let mut c = case.clone();
+    c.analysis.method = method;
+    if states.is_some() {
+        c.analysis.states = states;
+    }
+    flutter::analyse(&c)
 }
 
 /// Relative difference a/b − 1.

@@ -17,8 +17,8 @@
 //! 600 m/s at all. We have not found the thesis's source of the difference.
 
 mod common;
-use aeroflutter::flutter::{analyse, Method};
-use common::{load, rel};
+use aeroflutter::case::Method;
+use common::{analyse, load, rel};
 
 fn first_flutter(sets: &[&str], method: Method, states: Option<usize>) -> (f64, f64, usize) {
     let case = load("goland.toml", sets);

@@ -8,10 +8,10 @@
 //! the Illinois iteration to 1e-7, so the step only has to bracket it.
 
 mod common;
-use aeroflutter::case::{self, Case};
-use aeroflutter::flutter::{analyse, FlutterAnalysis, Method};
-use aeroflutter::model::{rad_s_to_rpm, rpm_to_rad_s};
-use common::{case_path, load, rel};
+use aeroflutter::case::{self, Case, Method};
+use aeroflutter::flutter::FlutterAnalysis;
+use aeroflutter::operating::{rad_s_to_rpm, rpm_to_rad_s};
+use common::{analyse, case_path, load, rel};
 
 const OMEGA0_RPM: f64 = 203.0;
 
@@ -67,7 +67,7 @@ fn couch_loewy_matches_table_5_6() {
 /// (table 1.116 → 1.080, 111.8 → 124.5). Our inflow models flutter 4–7 %
 /// earlier: they coincide with Loewy at m = 0.25 (1.048), i.e. our frozen
 /// single blade (Q = 1) in the blade-frame flow (V = 1, α = 0: see
-/// `aeroflutter::rotor::blade_flow`) sees a returning-wake-like lag as
+/// `aeroflutter::aero::dynamic_inflow::blade_flow`) sees a returning-wake-like lag as
 /// strong as Loewy's zero-spacing wake. The thesis does not state its V in
 /// hover; the trends agree: frequency rising with the state count (ours
 /// 105 → 114 rad/s, the thesis's 112 → 125) and the boundary moving by a few

@@ -81,7 +81,7 @@ fn hinged_rigid_flap_is_one_per_rev() {
     for rpm in [50.0, 120.0, 286.4788976, 600.0] {
         let case = load("goland-rotating.toml", &[]);
         let w = frequencies(&case, rpm);
-        let omega = aeroflutter::model::rpm_to_rad_s(rpm);
+        let omega = aeroflutter::operating::rpm_to_rad_s(rpm);
         assert!(
             rel(w[0], omega).abs() < 1e-9,
             "{rpm} rpm: flap {:.9} vs Ω {omega:.9}",

@@ -6,11 +6,11 @@
 
 mod common;
 
-use aeroflutter::case::{self, Case, Override};
-use aeroflutter::flutter::{analyse, FlutterAnalysis, Method, Verdict};
-use aeroflutter::model::rpm_to_rad_s;
+use aeroflutter::case::{self, Case, Method, Override};
+use aeroflutter::flutter::{FlutterAnalysis, Verdict};
+use aeroflutter::operating::rpm_to_rad_s;
 use aeroflutter::solver::Root;
-use common::{load, rel};
+use common::{analyse, load, rel};
 use proptest::prelude::*;
 use std::path::PathBuf;
 
