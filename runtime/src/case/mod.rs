@@ -24,13 +24,16 @@ pub use settings::{
 };
 
 use crate::error::InputError;
+use schemars::JsonSchema;
+use serde::Deserialize;
 use crate::section::Span;
 use std::path::{Path, PathBuf};
 
 /// Largest term count per shape-function family the kernels were generated for.
 pub const MAX_TERMS: usize = kernels::MAX_TERMS;
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, JsonSchema)]
+#[serde(rename_all = "lowercase")]
 pub enum FlapRoot {
     /// W starts at x (eqs. 2-4, 4-5): a flap hinge at the root.
     Hinged,
@@ -51,13 +54,15 @@ pub enum Kind {
     },
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, JsonSchema)]
+#[serde(rename_all = "kebab-case")]
 pub enum ExpansionMethod {
     RayleighRitz,
     Galerkin,
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, JsonSchema)]
+#[serde(rename_all = "lowercase")]
 pub enum BasisKind {
     /// The thesis's monomials (eqs. 3-8, 4-5).
     Monomial,
@@ -90,7 +95,8 @@ pub struct Analysis {
     pub forward_speed: Option<f64>,
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
 pub enum SweepVariable {
     Airspeed,
     RotorSpeed,

@@ -3,8 +3,10 @@
 //! `aeroflutter schema`: descriptions from the doc comments, and the bounds
 //! the reader enforces on single keys.
 
-use super::{bad, first_line, Invalid, MAX_TERMS};
-use super::Method;
+use super::{
+    bad, first_line, BasisKind, ExpansionMethod, FlapRoot, Invalid, Method, SweepVariable,
+    MAX_TERMS,
+};
 use schemars::{JsonSchema, Schema};
 use serde::Deserialize;
 
@@ -27,14 +29,21 @@ pub(crate) struct RawCase {
     pub(super) sweep: Option<RawSweep>,
 }
 
+/// What `structure.kind` names.
+#[derive(Deserialize, JsonSchema, Clone, Copy, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub(super) enum RawKind {
+    Wing,
+    Rotor,
+}
+
 /// The beam. Give exactly one of section, segment and station.
 #[derive(Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 #[schemars(rename = "Structure")]
 pub(super) struct RawStructure {
     /// "wing": a cantilevered fixed wing | "rotor": a rotating blade.
-    #[schemars(extend("enum" = ["wing", "rotor"]))]
-    pub(super) kind: String,
+    pub(super) kind: RawKind,
     /// Semi-span of a wing or tip radius R of a rotor, m (> 0).
     #[schemars(extend("exclusiveMinimum" = 0))]
     pub(super) length: f64,
@@ -43,8 +52,7 @@ pub(super) struct RawStructure {
     pub(super) root: Option<f64>,
     /// Rotor only. "hinged" (default): flap hinge at the root, W = x, x², …
     /// (eq. 4-5) | "clamped": cantilevered, W = x², x³, ….
-    #[schemars(extend("enum" = ["hinged", "clamped"]))]
-    pub(super) flap: Option<String>,
+    pub(super) flap: Option<FlapRoot>,
     /// Rotor only, required there: number of blades.
     #[schemars(range(min = 1, max = 64))]
     pub(super) blades: Option<i64>,
@@ -132,13 +140,11 @@ pub(super) struct RawExpansion {
     /// "rayleigh-ritz" (default): polynomial assumed modes, any section |
     /// "galerkin": Duncan polynomials (eqs. 2-2..2-5), up to 2 + 2 terms,
     /// uniform section only.
-    #[schemars(extend("enum" = ["rayleigh-ritz", "galerkin"]))]
-    pub(super) method: Option<String>,
+    pub(super) method: Option<ExpansionMethod>,
     /// "legendre" (default): x^p × shifted Legendre, well conditioned |
     /// "monomial": the theory's powers of x, the same space, ill-conditioned
     /// beyond about 10 terms.
-    #[schemars(extend("enum" = ["legendre", "monomial"]))]
-    pub(super) basis: Option<String>,
+    pub(super) basis: Option<BasisKind>,
     /// Number of bending (flap) shape functions; default 10 (Rayleigh–Ritz,
     /// up to the maximum), at most 2 for Galerkin.
     #[schemars(range(min = 1, max = MAX_TERMS))]
@@ -203,8 +209,7 @@ pub(super) struct RawAnalysis {
 pub(super) struct RawSweep {
     /// "airspeed" (m/s, a wing) | "rotor_speed" (rpm, a rotor) |
     /// "forward_speed" (m/s, a rotor at its nominal speed).
-    #[schemars(extend("enum" = ["airspeed", "rotor_speed", "forward_speed"]))]
-    pub(super) variable: String,
+    pub(super) variable: SweepVariable,
     /// First value, in the variable's unit (m/s or rpm); ≥ 0 except for
     /// forward_speed.
     pub(super) from: f64,
@@ -384,6 +389,12 @@ mod tests {
         let (key, msg) = read_err("[structure]\nkind = \"wing\"\nlength = \"long\"\n");
         assert_eq!(key.as_deref(), Some("structure.length"));
         assert!(msg.starts_with("invalid type: string \"long\""), "{msg}");
+        let (key, msg) = read_err("[structure]\nkind = \"glider\"\nlength = 1\n");
+        assert_eq!(key.as_deref(), Some("structure.kind"));
+        assert_eq!(msg, "unknown variant `glider`, expected `wing` or `rotor`");
+        let (key, msg) = read_err("[sweep]\nvariable = \"speed\"\n");
+        assert_eq!(key.as_deref(), Some("sweep.variable"));
+        assert!(msg.starts_with("unknown variant `speed`"), "{msg}");
         let (key, msg) = read_err("[structure]\nkind = \"wing\"\n");
         assert_eq!(key.as_deref(), Some("structure"));
         assert_eq!(msg, "missing field `length`");

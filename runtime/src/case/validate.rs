@@ -1,7 +1,7 @@
 //! Validation: the raw case → a validated [`Case`], with unit conversions
 //! (rpm → rad/s here; E × I → EI and cg_position → cg_offset in [`span`]).
 
-use super::raw::RawCase;
+use super::raw::{RawCase, RawKind};
 use super::{
     bad, Analysis, BasisKind, Case, Expansion, ExpansionMethod, FlapRoot, Invalid, Kind, Sweep,
     SweepVariable, MAX_TERMS,
@@ -36,8 +36,8 @@ pub(super) fn validate(path: &Path, raw: RawCase) -> Result<Case, Invalid> {
             format!("must lie in [0, length = {length}) m, not {root}"),
         ));
     }
-    let kind = match s.kind.as_str() {
-        "wing" => {
+    let kind = match s.kind {
+        RawKind::Wing => {
             for (k, present) in [
                 ("structure.flap", s.flap.is_some()),
                 ("structure.blades", s.blades.is_some()),
@@ -52,17 +52,8 @@ pub(super) fn validate(path: &Path, raw: RawCase) -> Result<Case, Invalid> {
             }
             Kind::Wing
         }
-        "rotor" => {
-            let flap = match s.flap.as_deref().unwrap_or("hinged") {
-                "hinged" => FlapRoot::Hinged,
-                "clamped" => FlapRoot::Clamped,
-                other => {
-                    return Err(bad(
-                        "structure.flap",
-                        format!("must be \"hinged\" or \"clamped\", not \"{other}\""),
-                    ))
-                }
-            };
+        RawKind::Rotor => {
+            let flap = s.flap.unwrap_or(FlapRoot::Hinged);
             let blades = s.blades.ok_or_else(|| {
                 bad(
                     "structure.blades",
@@ -88,39 +79,14 @@ pub(super) fn validate(path: &Path, raw: RawCase) -> Result<Case, Invalid> {
                 rotor_speed: crate::operating::rpm_to_rad_s(rpm),
             }
         }
-        other => {
-            return Err(bad(
-                "structure.kind",
-                format!("must be \"wing\" or \"rotor\", not \"{other}\""),
-            ))
-        }
     };
     let span = span::validate_span(s, root, length)?;
 
     let e = raw.expansion.as_ref();
-    let method = match e
-        .and_then(|e| e.method.as_deref())
-        .unwrap_or("rayleigh-ritz")
-    {
-        "rayleigh-ritz" => ExpansionMethod::RayleighRitz,
-        "galerkin" => ExpansionMethod::Galerkin,
-        other => {
-            return Err(bad(
-                "expansion.method",
-                format!("must be \"rayleigh-ritz\" or \"galerkin\", not \"{other}\""),
-            ))
-        }
-    };
-    let basis = match e.and_then(|e| e.basis.as_deref()).unwrap_or("legendre") {
-        "monomial" => BasisKind::Monomial,
-        "legendre" => BasisKind::Legendre,
-        other => {
-            return Err(bad(
-                "expansion.basis",
-                format!("must be \"monomial\" or \"legendre\", not \"{other}\""),
-            ))
-        }
-    };
+    let method = e
+        .and_then(|e| e.method)
+        .unwrap_or(ExpansionMethod::RayleighRitz);
+    let basis = e.and_then(|e| e.basis).unwrap_or(BasisKind::Legendre);
     let (max, default) = match method {
         ExpansionMethod::RayleighRitz => (MAX_TERMS, 10),
         ExpansionMethod::Galerkin => (2, 2),
@@ -225,17 +191,7 @@ pub(super) fn validate(path: &Path, raw: RawCase) -> Result<Case, Invalid> {
     let sweep = match raw.sweep {
         None => None,
         Some(w) => {
-            let variable = match w.variable.as_str() {
-                "airspeed" => SweepVariable::Airspeed,
-                "rotor_speed" => SweepVariable::RotorSpeed,
-                "forward_speed" => SweepVariable::ForwardSpeed,
-                other => {
-                    return Err(bad(
-                        "sweep.variable",
-                        format!("must be \"airspeed\", \"rotor_speed\" or \"forward_speed\", not \"{other}\""),
-                    ))
-                }
-            };
+            let variable = w.variable;
             let from = finite("sweep.from", w.from)?;
             let to = finite("sweep.to", w.to)?;
             if to <= from {
@@ -365,12 +321,6 @@ mod tests {
                 "length = -2",
                 "structure.length",
                 "must be a positive number, not -2",
-            ),
-            (
-                "kind = \"wing\"",
-                "kind = \"glider\"",
-                "structure.kind",
-                "must be \"wing\" or \"rotor\", not \"glider\"",
             ),
             (
                 "elastic_axis = -0.2",
