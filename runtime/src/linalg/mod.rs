@@ -1,0 +1,260 @@
+//! Dense linear algebra for the flutter solvers, on top of faer.
+//!
+//! Every routine checks its input (shape, NaN/Inf) and its output and returns
+//! a [`LinalgError`] rather than panicking. faer is always called with
+//! [`Par::Seq`]: callers run many small solves in parallel with rayon, and
+//! nested parallelism would only oversubscribe the cores. faer's high-level
+//! wrappers (`Mat::eigen`, `Mat * Mat`, …) read the global parallelism
+//! setting, so this module uses the low-level `faer::linalg` entry points.
+
+use faer::linalg::matmul::matmul;
+use faer::{c64, Accum, Mat, MatRef, Par};
+use std::fmt;
+
+mod balance;
+mod eigen;
+mod solve;
+mod symmetric;
+#[cfg(test)]
+mod test_util;
+
+pub use balance::balance;
+pub use eigen::{eig_complex, eig_real};
+pub use solve::{solve_complex, solve_real};
+pub use symmetric::{sym_generalized_eig, sym_generalized_eig_with, symmetric_rcond, MassScaling};
+
+/// Why a linear-algebra routine gave no result.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LinalgError {
+    /// An input contains NaN or an infinity, or a result overflowed.
+    NonFinite,
+    /// The matrix is singular to working precision.
+    Singular,
+    /// The mass matrix is not symmetric positive definite.
+    NotPositiveDefinite,
+    /// The eigenvalue iteration did not converge.
+    NoConvergence,
+    /// The matrix shapes do not fit together.
+    Dimension,
+}
+
+impl fmt::Display for LinalgError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            LinalgError::NonFinite => {
+                "a matrix contains NaN or an infinity, or a result overflowed"
+            }
+            LinalgError::Singular => "the matrix is singular to working precision",
+            LinalgError::NotPositiveDefinite => {
+                "the mass matrix is not symmetric positive definite"
+            }
+            LinalgError::NoConvergence => "the eigenvalue iteration did not converge",
+            LinalgError::Dimension => "the matrix dimensions do not match",
+        })
+    }
+}
+
+impl std::error::Error for LinalgError {}
+
+/// A matrix entry this module handles: `f64` or [`c64`].
+///
+/// Sealed: the generic routines rely on exactly these two types.
+pub trait Scalar: faer::traits::ComplexField + Copy + sealed::Sealed {
+    /// Modulus |x|.
+    fn modulus(self) -> f64;
+    /// `x · f` for a real factor.
+    fn scaled(self, f: f64) -> Self;
+    /// Both parts finite.
+    fn finite(self) -> bool;
+}
+
+mod sealed {
+    pub trait Sealed {}
+    impl Sealed for f64 {}
+    impl Sealed for faer::c64 {}
+}
+
+impl Scalar for f64 {
+    fn modulus(self) -> f64 {
+        self.abs()
+    }
+    fn scaled(self, f: f64) -> Self {
+        self * f
+    }
+    fn finite(self) -> bool {
+        self.is_finite()
+    }
+}
+
+impl Scalar for c64 {
+    fn modulus(self) -> f64 {
+        self.re.hypot(self.im)
+    }
+    fn scaled(self, f: f64) -> Self {
+        c64::new(self.re * f, self.im * f)
+    }
+    fn finite(self) -> bool {
+        self.re.is_finite() && self.im.is_finite()
+    }
+}
+
+fn all_finite<T: Scalar>(a: MatRef<'_, T>) -> bool {
+    (0..a.ncols()).all(|j| (0..a.nrows()).all(|i| a[(i, j)].finite()))
+}
+
+/// 2-norm of a sequence of moduli, scaled so that it cannot overflow.
+fn norm2(values: impl Iterator<Item = f64> + Clone) -> f64 {
+    let big = values.clone().fold(0.0_f64, f64::max);
+    if big == 0.0 || !big.is_finite() {
+        return big;
+    }
+    big * values.map(|v| (v / big) * (v / big)).sum::<f64>().sqrt()
+}
+
+/// The power of two nearest to `x` (> 0, finite), so that scaling by it is exact.
+fn pow2_near(x: f64) -> f64 {
+    let e = x.log2().round().clamp(-1000.0, 1000.0);
+    2.0_f64.powi(e as i32)
+}
+
+/// Eigenvalues and right eigenvectors of a non-symmetric matrix.
+#[derive(Clone, Debug)]
+pub struct Eigen {
+    /// Eigenvalues, in the order faer's Schur form delivers them (unsorted).
+    pub values: Vec<c64>,
+    /// Column `j` is the right eigenvector of `values[j]`, in the original
+    /// (un-balanced) coordinates, of unit 2-norm, with its largest entry real
+    /// and positive so that the result is deterministic.
+    pub vectors: Mat<c64>,
+}
+
+/// Largest accepted relative residual ‖B y − λ y‖ / (‖B‖_F ‖y‖) of an
+/// eigenpair of the balanced matrix `B`. A converged QR iteration gives about
+/// n·ε; faer does not report non-convergence of the non-symmetric QR, so an
+/// unconverged pair is caught here by its O(1) residual.
+const EIG_RESIDUAL_TOL: f64 = 1e-8;
+
+fn square_finite<T: Scalar>(a: MatRef<'_, T>) -> Result<usize, LinalgError> {
+    if a.nrows() != a.ncols() {
+        return Err(LinalgError::Dimension);
+    }
+    if !all_finite(a) {
+        return Err(LinalgError::NonFinite);
+    }
+    Ok(a.nrows())
+}
+
+/// A·B, single-threaded (callers run many solves in parallel).
+pub fn product(a: MatRef<'_, f64>, b: MatRef<'_, f64>) -> Mat<f64> {
+    let mut c = Mat::<f64>::zeros(a.nrows(), b.ncols());
+    matmul(c.as_mut(), Accum::Replace, a, b, 1.0, Par::Seq);
+    c
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use test_util::*;
+
+    #[test]
+    fn errors_on_bad_input() {
+        let mut a = Mat::<f64>::identity(3, 3);
+        a[(1, 2)] = f64::NAN;
+        let b = Mat::<f64>::ones(3, 1);
+        assert_eq!(eig_real(a.as_ref()).unwrap_err(), LinalgError::NonFinite);
+        assert_eq!(
+            eig_complex(to_c(a.as_ref()).as_ref()).unwrap_err(),
+            LinalgError::NonFinite
+        );
+        assert_eq!(
+            solve_real(a.as_ref(), b.as_ref()).unwrap_err(),
+            LinalgError::NonFinite
+        );
+        let i3 = Mat::<f64>::identity(3, 3);
+        assert_eq!(
+            sym_generalized_eig(a.as_ref(), i3.as_ref()).unwrap_err(),
+            LinalgError::NonFinite
+        );
+        assert_eq!(
+            sym_generalized_eig(i3.as_ref(), a.as_ref()).unwrap_err(),
+            LinalgError::NonFinite
+        );
+        let mut inf = Mat::<f64>::identity(3, 3);
+        inf[(0, 0)] = f64::INFINITY;
+        assert_eq!(eig_real(inf.as_ref()).unwrap_err(), LinalgError::NonFinite);
+        let rect = Mat::<f64>::zeros(2, 3);
+        assert_eq!(eig_real(rect.as_ref()).unwrap_err(), LinalgError::Dimension);
+        assert_eq!(
+            solve_real(i3.as_ref(), Mat::<f64>::ones(2, 1).as_ref()).unwrap_err(),
+            LinalgError::Dimension
+        );
+        assert_eq!(
+            sym_generalized_eig(i3.as_ref(), rect.as_ref()).unwrap_err(),
+            LinalgError::Dimension
+        );
+        let indefinite = Mat::<f64>::from_fn(2, 2, |i, j| if i == j { 1.0 } else { 2.0 });
+        let i2 = Mat::<f64>::identity(2, 2);
+        assert_eq!(
+            sym_generalized_eig(i2.as_ref(), indefinite.as_ref()).unwrap_err(),
+            LinalgError::NotPositiveDefinite
+        );
+        let negative = Mat::<f64>::from_fn(2, 2, |i, j| if i == j { -1.0 } else { 0.0 });
+        assert_eq!(
+            sym_generalized_eig(i2.as_ref(), negative.as_ref()).unwrap_err(),
+            LinalgError::NotPositiveDefinite
+        );
+        for e in [
+            LinalgError::NonFinite,
+            LinalgError::Singular,
+            LinalgError::NotPositiveDefinite,
+            LinalgError::NoConvergence,
+            LinalgError::Dimension,
+        ] {
+            assert!(e.to_string().len() > 10);
+        }
+    }
+
+    fn entry() -> impl proptest::strategy::Strategy<Value = f64> {
+        use proptest::prelude::*;
+        prop_oneof![
+            6 => -10.0..10.0f64,
+            1 => Just(0.0),
+            1 => prop_oneof![Just(f64::NAN), Just(f64::INFINITY), Just(f64::NEG_INFINITY)],
+            1 => prop_oneof![Just(1e300), Just(-1e-300), Just(5e-324), Just(f64::MAX)],
+        ]
+    }
+
+    fn matrix(n: usize, v: &[f64]) -> Mat<f64> {
+        Mat::from_fn(n, n, |i, j| v[i * n + j])
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn never_panics(n in 0usize..6, v in proptest::collection::vec(entry(), 72)) {
+            let a = matrix(n, &v);
+            let b = matrix(n, &v[36..]);
+            let z = Mat::<c64>::from_fn(n, n, |i, j| c(a[(i, j)], b[(i, j)]));
+            if let Ok(e) = eig_real(a.as_ref()) {
+                proptest::prop_assert!(all_finite(e.vectors.as_ref()) && e.values.len() == n);
+            }
+            if let Ok(e) = eig_complex(z.as_ref()) {
+                proptest::prop_assert!(all_finite(e.vectors.as_ref()));
+            }
+            if let Ok(x) = solve_real(a.as_ref(), b.as_ref()) {
+                proptest::prop_assert!(all_finite(x.as_ref()));
+            }
+            if let Ok(x) = solve_complex(z.as_ref(), z.as_ref()) {
+                proptest::prop_assert!(all_finite(x.as_ref()));
+            }
+            let mt = Mat::<f64>::from_fn(n, n, |i, j| b[(i, j)] + b[(j, i)] + if i == j { 40.0 } else { 0.0 });
+            for m in [&b, &mt] {
+                if let Ok((vals, x)) = sym_generalized_eig(a.as_ref(), m.as_ref()) {
+                    proptest::prop_assert!(all_finite(x.as_ref()) && vals.windows(2).all(|w| w[0] <= w[1]));
+                }
+            }
+            let mut bal = z.clone();
+            let d = balance(&mut bal);
+            proptest::prop_assert_eq!(d.len(), n);
+        }
+    }
+}
