@@ -5,8 +5,7 @@ use super::{
 };
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::evd::{evd_cplx, evd_real, evd_scratch, ComputeEigenvectors};
-use faer::linalg::matmul::matmul;
-use faer::{c64, Accum, Mat, MatRef, Par};
+use faer::{c64, Mat, MatRef, Par};
 
 /// Checks the eigenpairs of the balanced matrix `b` and maps the vectors back.
 fn finish_eigen(
@@ -19,15 +18,7 @@ fn finish_eigen(
     if !values.iter().all(|v| v.finite()) || !all_finite(y.as_ref()) {
         return Err(LinalgError::NonFinite);
     }
-    let mut by = Mat::<c64>::zeros(n, n);
-    matmul(
-        by.as_mut(),
-        Accum::Replace,
-        b,
-        y.as_ref(),
-        c64::new(1.0, 0.0),
-        Par::Seq,
-    );
+    let by = b * y.as_ref();
     let b_norm = norm2((0..n).flat_map(|j| (0..n).map(move |i| b[(i, j)].modulus())));
     let mut x = Mat::<c64>::zeros(n, n);
     for j in 0..n {
@@ -37,29 +28,42 @@ fn finish_eigen(
         if y_norm == 0.0 || res.is_nan() || res > EIG_RESIDUAL_TOL * b_norm * y_norm {
             return Err(LinalgError::NoConvergence);
         }
-        let mut big = 0.0;
-        let mut at = 0;
-        for i in 0..n {
-            let m = y[(i, j)].modulus() * scale[i];
-            if m > big {
-                big = m;
-                at = i;
-            }
-        }
-        if !(big > 0.0 && big.is_finite()) {
-            return Err(LinalgError::NonFinite);
-        }
-        for i in 0..n {
-            x[(i, j)] = y[(i, j)].scaled(scale[i] / big);
-        }
-        let pivot = x[(at, j)];
-        let phase = pivot.conj().scaled(1.0 / pivot.modulus());
-        let norm = norm2((0..n).map(|i| x[(i, j)].modulus()));
-        for i in 0..n {
-            x[(i, j)] = (x[(i, j)] * phase).scaled(1.0 / norm);
-        }
+        normalize_column(y.as_ref(), j, scale, &mut x)?;
     }
     Ok(Eigen { values, vectors: x })
+}
+
+/// Column `j` of `x` ← `D y_j` (`D = diag(scale)`), of unit 2-norm, with its
+/// largest entry real and positive.
+pub(super) fn normalize_column(
+    y: MatRef<'_, c64>,
+    j: usize,
+    scale: &[f64],
+    x: &mut Mat<c64>,
+) -> Result<(), LinalgError> {
+    let n = y.nrows();
+    let mut big = 0.0;
+    let mut at = 0;
+    for i in 0..n {
+        let m = y[(i, j)].modulus() * scale[i];
+        if m > big {
+            big = m;
+            at = i;
+        }
+    }
+    if !(big > 0.0 && big.is_finite()) {
+        return Err(LinalgError::NonFinite);
+    }
+    for i in 0..n {
+        x[(i, j)] = y[(i, j)].scaled(scale[i] / big);
+    }
+    let pivot = x[(at, j)];
+    let phase = pivot.conj().scaled(1.0 / pivot.modulus());
+    let norm = norm2((0..n).map(|i| x[(i, j)].modulus()));
+    for i in 0..n {
+        x[(i, j)] = (x[(i, j)] * phase).scaled(1.0 / norm);
+    }
+    Ok(())
 }
 
 /// Eigenvalues and right eigenvectors of a real non-symmetric matrix

@@ -1,14 +1,24 @@
 //! Dense linear algebra for the flutter solvers, on top of faer.
 //!
 //! Every routine checks its input (shape, NaN/Inf) and its output and returns
-//! a [`LinalgError`] rather than panicking. faer is always called with
-//! [`Par::Seq`]: callers run many small solves in parallel with rayon, and
-//! nested parallelism would only oversubscribe the cores. faer's high-level
-//! wrappers (`Mat::eigen`, `Mat * Mat`, …) read the global parallelism
-//! setting, so this module uses the low-level `faer::linalg` entry points.
+//! a [`LinalgError`] rather than panicking. Callers run many small solves in
+//! parallel with rayon, so faer itself must run single-threaded: nested
+//! parallelism would only oversubscribe the cores. The low-level
+//! `faer::linalg` entry points (factorisations, eigensolvers, triangular
+//! solves) take a `Par` argument and have no form that reads the global
+//! setting; this module passes them [`Par::Seq`] explicitly, so that its
+//! results never depend on whether [`single_threaded`] was called. Plain
+//! products use faer's operators, which read the global setting.
+//!
+//! What faer does not provide is kept here: the diagonal balancing of a
+//! non-symmetric (real or complex) matrix before its eigensolve (faer has no
+//! `gebal`), and the symmetric-definite pencil `K x = λ M x` composed from
+//! faer's Cholesky, triangular solves and symmetric eigensolver (faer 0.24
+//! defines a `SelfAdjointGevdError` but no symmetric-definite solver, and its
+//! general QZ would give up the real, sorted eigenvalues and the
+//! M-orthonormal eigenvectors).
 
-use faer::linalg::matmul::matmul;
-use faer::{c64, Accum, Mat, MatRef, Par};
+use faer::{c64, Mat, MatRef, Par};
 use std::fmt;
 
 mod balance;
@@ -144,11 +154,21 @@ fn square_finite<T: Scalar>(a: MatRef<'_, T>) -> Result<usize, LinalgError> {
     Ok(a.nrows())
 }
 
-/// A·B, single-threaded (callers run many solves in parallel).
+/// Sets faer's global parallelism to [`Par::Seq`], once per process (later
+/// calls return at once). Call it before a rayon sweep, or at the start of
+/// `main`: it makes faer's high-level operations (`Mat * Mat`, `Mat::eigen`,
+/// …, and [`product`]) single-threaded, as the low-level calls of this module
+/// always are. With faer built without its `rayon` feature (as now) `Par::Seq`
+/// is the only setting, so this only guards against that feature being
+/// switched on.
+pub fn single_threaded() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| faer::set_global_parallelism(Par::Seq));
+}
+
+/// A·B, with faer's global parallelism setting (see [`single_threaded`]).
 pub fn product(a: MatRef<'_, f64>, b: MatRef<'_, f64>) -> Mat<f64> {
-    let mut c = Mat::<f64>::zeros(a.nrows(), b.ncols());
-    matmul(c.as_mut(), Accum::Replace, a, b, 1.0, Par::Seq);
-    c
+    a * b
 }
 
 #[cfg(test)]

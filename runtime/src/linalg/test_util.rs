@@ -1,8 +1,7 @@
 //! Helpers shared by the tests of the linalg modules.
 
 use super::*;
-use faer::linalg::matmul::matmul;
-use faer::{c64, Accum, Mat, MatRef, Par};
+use faer::{c64, Mat, MatRef};
 
 /// Deterministic uniform numbers in [-1, 1) (xorshift64*).
 pub(crate) struct Rng(pub(crate) u64);
@@ -21,16 +20,7 @@ pub(crate) fn c(re: f64, im: f64) -> c64 {
 }
 
 pub(crate) fn mul<T: Scalar>(a: MatRef<'_, T>, b: MatRef<'_, T>) -> Mat<T> {
-    let mut out = Mat::<T>::zeros(a.nrows(), b.ncols());
-    matmul(
-        out.as_mut(),
-        Accum::Replace,
-        a,
-        b,
-        T::from_f64_impl(1.0),
-        Par::Seq,
-    );
-    out
+    a * b
 }
 
 pub(crate) fn fro<T: Scalar>(a: MatRef<'_, T>) -> f64 {
