@@ -23,6 +23,7 @@ use std::fmt;
 
 mod balance;
 mod eigen;
+mod generalized;
 mod solve;
 mod symmetric;
 #[cfg(test)]
@@ -30,6 +31,7 @@ mod test_util;
 
 pub use balance::balance;
 pub use eigen::{eig_complex, eig_real};
+pub use generalized::generalized_eig_complex;
 pub use solve::{solve_complex, solve_real};
 pub use symmetric::{sym_generalized_eig, sym_generalized_eig_with, symmetric_rcond, MassScaling};
 
