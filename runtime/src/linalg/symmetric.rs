@@ -240,67 +240,18 @@ mod tests {
         }
     }
 
-    /// Double-double number (hi + lo, ~32 digits) for reference solutions.
-    #[derive(Clone, Copy)]
-    struct Dd(f64, f64);
-
-    fn two_sum(a: f64, b: f64) -> Dd {
-        let s = a + b;
-        let bb = s - a;
-        Dd(s, (a - (s - bb)) + (b - bb))
-    }
-
-    fn quick(a: f64, b: f64) -> Dd {
-        let s = a + b;
-        Dd(s, b - (s - a))
-    }
-
-    impl std::ops::Add for Dd {
-        type Output = Dd;
-        fn add(self, o: Dd) -> Dd {
-            let s = two_sum(self.0, o.0);
-            let t = two_sum(self.1, o.1);
-            let r = quick(s.0, s.1 + t.0);
-            quick(r.0, r.1 + t.1)
-        }
-    }
-
-    impl std::ops::Sub for Dd {
-        type Output = Dd;
-        fn sub(self, o: Dd) -> Dd {
-            self + Dd(-o.0, -o.1)
-        }
-    }
-
-    impl std::ops::Mul for Dd {
-        type Output = Dd;
-        fn mul(self, o: Dd) -> Dd {
-            let p = self.0 * o.0;
-            quick(p, self.0.mul_add(o.0, -p) + (self.0 * o.1 + self.1 * o.0))
-        }
-    }
-
-    impl std::ops::Div for Dd {
-        type Output = Dd;
-        fn div(self, o: Dd) -> Dd {
-            let q1 = self.0 / o.0;
-            let r = self - o * dd(q1);
-            let q2 = r.0 / o.0;
-            let r = r - o * dd(q2);
-            quick(q1, q2) + dd(r.0 / o.0)
-        }
-    }
+    /// faer's double-double (qd's `Quad`, ~31 digits) for reference solutions.
+    type Dd = faer::fx128;
 
     fn dd(x: f64) -> Dd {
-        Dd(x, 0.0)
+        Dd::from_f64(x)
     }
 
     fn dd_sqrt(a: Dd) -> Dd {
         if a.0 <= 0.0 {
             return dd(0.0);
         }
-        let s = dd(a.0.sqrt());
-        s + (a - s * s) / (dd(2.0) * s)
+        a.sqrt()
     }
 
     /// Eigenvalues of the pencil (K, M) in double-double: Cholesky, the
@@ -346,7 +297,7 @@ mod tests {
                     let (sign, at) = if theta.0 >= 0.0 {
                         (1.0, theta)
                     } else {
-                        (-1.0, Dd(-theta.0, -theta.1))
+                        (-1.0, -theta)
                     };
                     let t = dd(sign) / (at + dd_sqrt(at * at + dd(1.0)));
                     let cs = dd(1.0) / dd_sqrt(t * t + dd(1.0));
