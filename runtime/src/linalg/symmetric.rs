@@ -263,7 +263,7 @@ mod tests {
             for i in j..n {
                 let mut s = m[i][j];
                 for (a, b) in l[i][..j].iter().zip(&l[j][..j]) {
-                    s = s - *a * *b;
+                    s -= *a * *b;
                 }
                 l[i][j] = if i == j { dd_sqrt(s) } else { s / l[j][j] };
             }
@@ -274,7 +274,7 @@ mod tests {
                 for (col, v) in rest[0].iter_mut().enumerate() {
                     let mut s = *v;
                     for (lp, prev) in li.iter().zip(done.iter()) {
-                        s = s - *lp * prev[col];
+                        s -= *lp * prev[col];
                     }
                     *v = s / li[i];
                 }
@@ -383,9 +383,9 @@ mod tests {
                 for j in 0..=i {
                     let fk = dd(1.0) + dd(rng.next() * f64::EPSILON / 2.0);
                     let fm = dd(1.0) + dd(rng.next() * f64::EPSILON / 2.0);
-                    kp[i][j] = kp[i][j] * fk;
+                    kp[i][j] *= fk;
                     kp[j][i] = kp[i][j];
-                    mp[i][j] = mp[i][j] * fm;
+                    mp[i][j] *= fm;
                     mp[j][i] = mp[i][j];
                 }
             }
@@ -445,7 +445,7 @@ mod tests {
                     let mut s = dd(0.0);
                     for i in 0..n {
                         for j in 0..n {
-                            s = s + dd(x[(i, a)]) * dd(m[i][j]) * dd(x[(j, b)]);
+                            s += dd(x[(i, a)]) * dd(m[i][j]) * dd(x[(j, b)]);
                         }
                     }
                     let target = if a == b { 1.0 } else { 0.0 };
