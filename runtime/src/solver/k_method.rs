@@ -34,36 +34,50 @@ impl RootSolver for KMethod<'_> {
         let at = self.plant.operating(b * reduced_velocity);
         let structure = self.plant.structure(&at);
         let (mass, stiffness) = (&structure.mass, &structure.stiffness);
-        let n = mass.nrows();
         // At fixed k, F(ω, bω/k) / ω² does not depend on ω: evaluate at ω = 1.
         let a = self.aero.force(1.0, &at);
-        let rhs = Mat::<c64>::from_fn(n, n, |i, j| c64::new(mass[(i, j)], 0.0) + a[(i, j)]);
-        let k = Mat::<c64>::from_fn(n, n, |i, j| c64::new(stiffness[(i, j)], 0.0));
-        let pencil = linalg::solve_complex(k.as_ref(), rhs.as_ref()).map_err(|e| {
-            AnalysisError(format!(
-                "the k-method pencil at 1/k = {reduced_velocity:.4} is singular ({e})"
-            ))
-        })?;
-        let eig = linalg::eig_complex(pencil.as_ref()).map_err(|e| {
-            AnalysisError(format!(
-                "the k-method eigenproblem at 1/k = {reduced_velocity:.4} failed ({e})"
-            ))
-        })?;
-        let mut roots = Vec::with_capacity(n);
-        for (i, lambda) in eig.values.iter().enumerate() {
-            if lambda.re.is_nan() || lambda.re <= 0.0 {
-                continue;
-            }
-            let omega = 1.0 / lambda.re.sqrt();
-            roots.push(Root {
+        let roots = pencil_roots(mass, stiffness, &a)
+            .map_err(|e| AnalysisError(format!("the k-method eigenproblem at 1/k = {reduced_velocity:.4} failed ({e})")))?;
+        Ok(roots
+            .into_iter()
+            .map(|(omega, damping, shape)| Root {
                 speed: b * omega * reduced_velocity,
                 frequency: omega,
-                damping: lambda.im / lambda.re,
+                damping,
                 sigma: None,
                 reduced_frequency: Some(1.0 / reduced_velocity),
-                shape: (0..n).map(|r| eig.vectors[(r, i)]).collect(),
-            });
-        }
-        Ok(roots)
+                shape,
+            })
+            .collect())
     }
 }
+
+/// The roots (ω, g, shape) of (M + A) q = λ K q with λ = (1 + ig)/ω²
+/// (eqs. 3-34, 3-35; eq. 4-24 with A = F(ω)/ω²), by QZ: K is not inverted,
+/// so a nearly singular K (a hinged blade near rest) costs no accuracy.
+/// Roots with Re λ ≤ 0 or λ not finite (ω² ≤ 0, or K singular) are not
+/// oscillations and are left out.
+pub(super) fn pencil_roots(
+    mass: &Mat<f64>,
+    stiffness: &Mat<f64>,
+    a: &Mat<c64>,
+) -> Result<Vec<(f64, f64, Vec<c64>)>, linalg::LinalgError> {
+    let n = mass.nrows();
+    let lhs = Mat::<c64>::from_fn(n, n, |i, j| c64::new(mass[(i, j)], 0.0) + a[(i, j)]);
+    let k = Mat::<c64>::from_fn(n, n, |i, j| c64::new(stiffness[(i, j)], 0.0));
+    let eig = linalg::generalized_eig_complex(lhs.as_ref(), k.as_ref())?;
+    Ok(eig
+        .values
+        .iter()
+        .enumerate()
+        .filter(|(_, l)| l.re > 0.0 && l.re.is_finite() && l.im.is_finite())
+        .map(|(i, l)| {
+            (
+                1.0 / l.re.sqrt(),
+                l.im / l.re,
+                (0..n).map(|r| eig.vectors[(r, i)]).collect(),
+            )
+        })
+        .collect())
+}
+

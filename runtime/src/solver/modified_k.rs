@@ -19,11 +19,11 @@ use super::iteration::{iterate, iterate_one, FrequencyDependent, Iteration};
 use super::{Plant, Root, RootSolver};
 use crate::aero::HarmonicAero;
 use crate::error::AnalysisError;
-use crate::linalg;
+use super::k_method::pencil_roots;
 use crate::operating::Operating;
 use crate::structure::Structure;
 use crate::tracking::Candidate;
-use faer::{c64, Mat};
+use faer::Mat;
 
 /// Convergence of each mode's frequency: relative change 1e-8, 40 solves.
 const SETTINGS: Iteration = Iteration {
@@ -48,36 +48,25 @@ impl FrequencyDependent for Point<'_> {
     /// All roots of eq. 4-24 with the aerodynamics evaluated at ω.
     fn roots_at(&self, parameter: f64, omega: f64) -> Result<Vec<Root>, AnalysisError> {
         let (mass, stiffness) = (&self.structure.mass, &self.structure.stiffness);
-        let n = mass.nrows();
-        let f = self.aero.force(omega, &self.at);
         let w2 = omega * omega;
-        let rhs = Mat::<c64>::from_fn(n, n, |i, j| c64::new(mass[(i, j)], 0.0) + f[(i, j)] / w2);
-        let k = Mat::<c64>::from_fn(n, n, |i, j| c64::new(stiffness[(i, j)], 0.0));
-        let pencil = linalg::solve_complex(k.as_ref(), rhs.as_ref()).map_err(|e| {
-            AnalysisError(format!(
-                "the stiffness matrix at {parameter:.4} is singular ({e})"
-            ))
-        })?;
-        let eig = linalg::eig_complex(pencil.as_ref()).map_err(|e| {
+        let f = self.aero.force(omega, &self.at);
+        let a = Mat::from_fn(f.nrows(), f.ncols(), |i, j| f[(i, j)] / w2);
+        let roots = pencil_roots(mass, stiffness, &a).map_err(|e| {
             AnalysisError(format!(
                 "the modified-k eigenproblem at {parameter:.4} failed ({e})"
             ))
         })?;
-        let mut roots = Vec::with_capacity(n);
-        for (i, lambda) in eig.values.iter().enumerate() {
-            if lambda.re.is_nan() || lambda.re <= 0.0 {
-                continue;
-            }
-            roots.push(Root {
+        Ok(roots
+            .into_iter()
+            .map(|(frequency, damping, shape)| Root {
                 speed: parameter,
-                frequency: 1.0 / lambda.re.sqrt(),
-                damping: lambda.im / lambda.re,
+                frequency,
+                damping,
                 sigma: None,
                 reduced_frequency: None,
-                shape: (0..n).map(|r| eig.vectors[(r, i)]).collect(),
-            });
-        }
-        Ok(roots)
+                shape,
+            })
+            .collect())
     }
 }
 
