@@ -1,0 +1,19 @@
+//! The Q-blade sum of eqs. 2-53..2-55.
+
+/// S_m(Q) = Σ_q trig(m ψ_q) / trig(m ψ) over Q equally spaced blades:
+/// Q when Q divides m (m = 0 included), 0 otherwise.
+pub fn blade_sum(m: u32, blades: u32) -> f64 {
+    if blades > 0 && m.is_multiple_of(blades) {
+        f64::from(blades)
+    } else {
+        0.0
+    }
+}
+
+pub(super) fn check_blades(blades: u32) -> Result<(), String> {
+    if blades == 0 {
+        Err("the blade count Q must be at least 1 (1 for a fixed wing)".into())
+    } else {
+        Ok(())
+    }
+}
