@@ -12,12 +12,12 @@
 //! seconds where as many unrolled expressions take minutes.
 
 use crate::bases::{Family, MAX_TERMS};
-use crate::integrands::{kernel_specs, KernelSpec};
+use crate::integrands::{basis_sets, groups, Block, Dof, Expr, Group, Shape, Term};
 use crate::poly::{to_f64, Poly, Q};
 use num_traits::Zero;
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::quote;
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 
 /// The exact coefficient table of one kernel.
 pub struct KernelTable {
@@ -27,6 +27,68 @@ pub struct KernelTable {
     pub legendre: bool,
     /// Per entry (row-major), the (moment index, exact coefficient) pairs.
     pub entries: Vec<Vec<(usize, Q)>>,
+}
+
+/// One factor of a kernel: a shape-function family and its derivative order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Factor {
+    pub family: Family,
+    pub derivative: usize,
+}
+
+/// ∫ xᵏ A⁽ᵃ⁾ B⁽ᵇ⁾ dx over a segment.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct KernelSpec {
+    pub a: Factor,
+    pub b: Factor,
+    pub weight_power: usize,
+}
+
+/// A shape of a block resolved for one basis set.
+fn factor(set: (Family, Family, Family), s: Shape) -> Factor {
+    let family = match s.dof {
+        Dof::Flap => set.0,
+        Dof::Torsion => set.1,
+        Dof::Lag => set.2,
+        Dof::One => Family::One,
+    };
+    Factor {
+        family,
+        derivative: s.derivative,
+    }
+}
+
+/// The kernel orientation of a term: (A, B) or, when B sorts first, (B, A)
+/// transposed, so each product is generated once.
+fn oriented(a: Factor, b: Factor) -> (Factor, Factor, bool) {
+    if b < a {
+        (b, a, true)
+    } else {
+        (a, b, false)
+    }
+}
+
+/// Highest power of x a term needs.
+fn max_power(t: &Term) -> usize {
+    t.poly.len() - 1 + t.series.len() * crate::peters_he::GENERATED_ORDER as usize
+}
+
+/// Every kernel the blocks need, for every basis set, without duplicates.
+pub fn kernel_specs() -> Vec<KernelSpec> {
+    let mut specs = BTreeSet::new();
+    for g in groups() {
+        for b in &g.blocks {
+            for t in &b.terms {
+                for (_, fw, ft, fb) in basis_sets() {
+                    let (a, b, _) = oriented(factor((fw, ft, fb), t.a), factor((fw, ft, fb), t.b));
+                    for weight_power in 0..=max_power(t) {
+                        specs.insert(KernelSpec { a, b, weight_power });
+                    }
+                }
+            }
+        }
+    }
+    specs.into_iter().collect()
 }
 
 /// Computes every kernel of [`kernel_specs`] exactly.
@@ -105,15 +167,193 @@ fn ident(s: &str) -> Ident {
     Ident::new(s, Span::call_site())
 }
 
+fn pair_name(a: Factor, b: Factor) -> String {
+    format!(
+        "{}_D{}_{}_D{}",
+        a.family.ident().to_uppercase(),
+        a.derivative,
+        b.family.ident().to_uppercase(),
+        b.derivative
+    )
+}
+
 fn kernel_name(spec: &KernelSpec) -> Ident {
     ident(&format!(
-        "K_{}_D{}_{}_D{}_X{}",
-        spec.a.family.ident().to_uppercase(),
-        spec.a.derivative,
-        spec.b.family.ident().to_uppercase(),
-        spec.b.derivative,
+        "K_{}_X{}",
+        pair_name(spec.a, spec.b),
         spec.weight_power
     ))
+}
+
+/// The table of a pair's kernels by power of x, for run-time polynomial weights.
+fn powers_name(a: Factor, b: Factor) -> Ident {
+    ident(&format!("KX_{}", pair_name(a, b)))
+}
+
+/// An expression as Rust, every operation parenthesised so that f64
+/// evaluates it in the order written.
+fn expr_tokens(e: &Expr) -> TokenStream {
+    match e {
+        Expr::Input(s) => {
+            let s = ident(s);
+            quote! { p.#s }
+        }
+        Expr::Num(x) => {
+            let l = Literal::f64_unsuffixed(*x);
+            quote! { #l }
+        }
+        Expr::Pi => quote! { core::f64::consts::PI },
+        Expr::Add(a, b) => bin(a, b, quote! { + }),
+        Expr::Sub(a, b) => bin(a, b, quote! { - }),
+        Expr::Mul(a, b) => bin(a, b, quote! { * }),
+        Expr::Div(a, b) => bin(a, b, quote! { / }),
+        Expr::Neg(a) => {
+            let a = expr_tokens(a);
+            quote! { (-#a) }
+        }
+    }
+}
+
+fn bin(a: &Expr, b: &Expr, op: TokenStream) -> TokenStream {
+    let (a, b) = (expr_tokens(a), expr_tokens(b));
+    quote! { (#a #op #b) }
+}
+
+fn count_tokens(d: Dof) -> TokenStream {
+    match d {
+        Dof::Flap => quote! { layout.nw },
+        Dof::Torsion => quote! { layout.nt },
+        Dof::Lag => quote! { layout.ng },
+        Dof::One => quote! { 1 },
+    }
+}
+
+fn offset_tokens(d: Dof) -> TokenStream {
+    match d {
+        Dof::Torsion => quote! { layout.nw },
+        _ => quote! { 0 },
+    }
+}
+
+/// The code of one term for one basis set.
+fn term_tokens(block: &Block, t: &Term, set: (Family, Family, Family)) -> TokenStream {
+    let (fa, fb) = (factor(set, t.a), factor(set, t.b));
+    let (ka, kb, transposed) = oriented(fa, fb);
+    let (ra, rb) = if transposed { (t.b, t.a) } else { (t.a, t.b) };
+    let (kr, kc) = (count_tokens(ra.dof), count_tokens(rb.dof));
+    let (row0, col0) = (offset_tokens(block.rows), offset_tokens(block.cols));
+    let mirror = block.mirror;
+    // dr = L dx and d/dr = (1/L) d/dx.
+    let e = 1 - t.a.derivative as i32 - t.b.derivative as i32;
+    let coef = t.coef.as_ref().map(expr_tokens);
+    let body = if t.series.is_empty() {
+        let adds = t.poly.iter().enumerate().map(|(k, pk)| {
+            let name = kernel_name(&KernelSpec {
+                a: ka,
+                b: kb,
+                weight_power: k,
+            });
+            let pk = expr_tokens(pk);
+            let w = match &coef {
+                Some(c) => quote! { (#pk * #c) },
+                None => pk,
+            };
+            quote! { t.add(&#name, mom, #w * scale); }
+        });
+        quote! { #(#adds)* }
+    } else {
+        let poly = t.poly.iter().map(expr_tokens);
+        let mut w = quote! { &[#(#poly),*][..] };
+        for s in &t.series {
+            let s = ident(s);
+            w = quote! { &poly_mul(#w, p.#s) };
+        }
+        let table = powers_name(ka, kb);
+        let c = coef.unwrap_or_else(|| quote! { 1.0 });
+        quote! {
+            for (k, c) in (#w).iter().enumerate() {
+                t.add(#table[k], mom, (c * #c) * scale);
+            }
+        }
+    };
+    quote! {
+        {
+            let scale = layout.length.powi(#e);
+            let mut t = Term::new(#kr, #kc);
+            for (mom, p) in moments.iter().zip(inputs) {
+                #body
+            }
+            t.place(out, #row0, #col0, #transposed, #mirror);
+        }
+    }
+}
+
+fn group_tokens(g: &Group) -> TokenStream {
+    let name = ident(g.name);
+    let doc = g.doc;
+    let declared: BTreeSet<&str> = g.inputs.iter().chain(&g.series).map(|(n, _)| *n).collect();
+    let fields = g.inputs.iter().map(|(n, d)| {
+        let n = ident(n);
+        quote! { #[doc = #d] pub #n: f64, }
+    });
+    let series = g.series.iter().map(|(n, d)| {
+        let n = ident(n);
+        quote! { #[doc = #d] pub #n: &'a [f64], }
+    });
+    let lifetime = if g.series.is_empty() {
+        quote! {}
+    } else {
+        quote! { <'a> }
+    };
+    let anon = if g.series.is_empty() {
+        quote! {}
+    } else {
+        quote! { <'_> }
+    };
+    let sets = basis_sets();
+    let blocks = g.blocks.iter().map(|b| {
+        let fname = ident(b.name);
+        let bdoc = b.doc;
+        for t in &b.terms {
+            assert!(
+                t.a.dof == b.rows && t.b.dof == b.cols,
+                "block {}: a term's shapes do not match its placement",
+                b.name
+            );
+            let mut used = Vec::new();
+            t.poly.iter().for_each(|e| e.inputs(&mut used));
+            if let Some(c) = &t.coef {
+                c.inputs(&mut used);
+            }
+            used.extend(t.series.iter().copied());
+            for u in used {
+                assert!(declared.contains(u), "block {}: undeclared input {u}", b.name);
+            }
+        }
+        let arms = sets.iter().map(|&(set, fw, ft, fb)| {
+            let set = ident(set);
+            let terms = b.terms.iter().map(|t| term_tokens(b, t, (fw, ft, fb)));
+            quote! { BasisSet::#set => { #(#terms)* } }
+        });
+        quote! {
+            #[doc = #bdoc]
+            pub fn #fname(set: BasisSet, layout: &Layout, moments: &[SegmentMoments], inputs: &[Inputs #anon], out: &mut dyn Sink) {
+                match set { #(#arms)* }
+            }
+        }
+    });
+    quote! {
+        #[doc = #doc]
+        pub mod #name {
+            use super::*;
+
+            /// The inputs of one segment (constant on it).
+            #[derive(Clone, Copy, Debug, Default)]
+            pub struct Inputs #lifetime { #(#fields)* #(#series)* }
+
+            #(#blocks)*
+        }
+    }
 }
 
 /// The whole generated source of the kernels crate, formatted.
@@ -151,6 +391,33 @@ pub fn kernels_source() -> String {
         }
     });
 
+    // Power tables of the pairs that run-time polynomial weights need.
+    let mut power_tables: BTreeMap<(Factor, Factor), usize> = BTreeMap::new();
+    for g in groups() {
+        for b in &g.blocks {
+            for t in b.terms.iter().filter(|t| !t.series.is_empty()) {
+                for (_, fw, ft, fb) in basis_sets() {
+                    let set = (fw, ft, fb);
+                    let (a, b, _) = oriented(factor(set, t.a), factor(set, t.b));
+                    let e = power_tables.entry((a, b)).or_default();
+                    *e = (*e).max(max_power(t) + 1);
+                }
+            }
+        }
+    }
+    let power_statics = power_tables.iter().map(|(&(a, b), &n)| {
+        let name = powers_name(a, b);
+        let kernels = (0..n).map(|k| {
+            let k = kernel_name(&KernelSpec {
+                a,
+                b,
+                weight_power: k,
+            });
+            quote! { &#k }
+        });
+        quote! { static #name: [&Kernel; #n] = [#(#kernels),*]; }
+    });
+
     let arms = tables.iter().map(|t| {
         let name = kernel_name(&t.spec);
         let fa = ident(t.spec.a.family.ident());
@@ -165,11 +432,23 @@ pub fn kernels_source() -> String {
 
     let families = Family::ALL.iter().map(|f| ident(f.ident()));
     let family_docs = Family::ALL.iter().map(|f| format!("{f:?}"));
+    let sets = basis_sets();
+    let set_names: Vec<Ident> = sets.iter().map(|s| ident(s.0)).collect();
+    let nsets = sets.len();
+    let set_docs = sets
+        .iter()
+        .map(|s| format!("W: {:?}, Θ: {:?}, β: {:?}", s.1, s.2, s.3));
+    let set_fw = sets.iter().map(|s| ident(s.1.ident()));
+    let set_ft = sets.iter().map(|s| ident(s.2.ident()));
+    let set_fb = sets.iter().map(|s| ident(s.3.ident()));
     let max_terms = MAX_TERMS;
+    let groups = groups().iter().map(group_tokens).collect::<Vec<_>>();
     let peters = peters_he_tokens();
     let shapes = shape_tokens();
 
     let tokens: TokenStream = quote! {
+        use crate::support::{poly_mul, Kernel, Layout, SegmentMoments, Sink, Term};
+
         /// Terms generated per shape-function family.
         pub const MAX_TERMS: usize = #max_terms;
         /// Moments a segment needs: indices 0 … MAX_MOMENT − 1.
@@ -179,83 +458,28 @@ pub fn kernels_source() -> String {
         #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
         pub enum Family { #( #[doc = #family_docs] #families, )* }
 
-        /// The exact segment integrals ∫ xᵏ Aᵢ⁽ᵃ⁾ Bⱼ⁽ᵇ⁾ dx of one integrand, as
-        /// combinations of segment moments.
-        pub struct Kernel {
-            /// Functions in A.
-            pub rows: usize,
-            /// Functions in B.
-            pub cols: usize,
-            /// Legendre moments (true) or power moments (false).
-            pub legendre: bool,
-            start: &'static [u32],
-            index: &'static [u8],
-            coef: &'static [f64],
-        }
+        /// A set of shape-function families a case can select (flap W,
+        /// torsion Θ, lag states β); every block is generated for each.
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+        pub enum BasisSet { #( #[doc = #set_docs] #set_names, )* }
 
-        impl Kernel {
-            /// Adds `weight` × the segment integral of entry (i, j) to
-            /// `out[i * ld + j]` for i < n_rows, j < n_cols.
-            pub fn accumulate(&self, moments: &SegmentMoments, weight: f64, n_rows: usize, n_cols: usize, out: &mut [f64], ld: usize) {
-                let mu = if self.legendre { &moments.legendre } else { &moments.power };
-                for i in 0..n_rows.min(self.rows) {
-                    for j in 0..n_cols.min(self.cols) {
-                        let e = i * self.cols + j;
-                        let (s, t) = (self.start[e] as usize, self.start[e + 1] as usize);
-                        let mut sum = 0.0;
-                        for (n, c) in self.index[s..t].iter().zip(&self.coef[s..t]) {
-                            sum += c * mu[*n as usize];
-                        }
-                        out[i * ld + j] += weight * sum;
-                    }
-                }
+        impl BasisSet {
+            /// Every set.
+            pub const ALL: [BasisSet; #nsets] = [#(BasisSet::#set_names),*];
+
+            /// (W, Θ, β).
+            pub fn families(self) -> (Family, Family, Family) {
+                match self { #(BasisSet::#set_names => (Family::#set_fw, Family::#set_ft, Family::#set_fb),)* }
+            }
+
+            /// The set of these families, if one was generated.
+            pub fn of(flap: Family, torsion: Family, lag: Family) -> Option<BasisSet> {
+                BasisSet::ALL.into_iter().find(|s| s.families() == (flap, torsion, lag))
             }
         }
 
-        /// The moments of one segment [x0, x1] ⊂ [0, 1].
-        pub struct SegmentMoments {
-            /// ∫ xⁿ dx.
-            pub power: [f64; MAX_MOMENT],
-            /// ∫ P*ₙ(x) dx with P*ₙ(x) = Pₙ(2x − 1).
-            pub legendre: [f64; MAX_MOMENT],
-        }
-
-        impl SegmentMoments {
-            /// Both moment sets of [x0, x1]; ∫ P*ₙ = [P*ₙ₊₁ − P*ₙ₋₁]/(2(2n+1)) is
-            /// evaluated with the three-term recurrence, which is stable on [0, 1].
-            pub fn new(x0: f64, x1: f64) -> Self {
-                let mut power = [0.0; MAX_MOMENT];
-                let (mut p0, mut p1) = (x0, x1);
-                for (n, m) in power.iter_mut().enumerate() {
-                    *m = (p1 - p0) / (n as f64 + 1.0);
-                    p0 *= x0;
-                    p1 *= x1;
-                }
-                let l0 = legendre_values(x0);
-                let l1 = legendre_values(x1);
-                let mut legendre = [0.0; MAX_MOMENT];
-                legendre[0] = x1 - x0;
-                for n in 1..MAX_MOMENT {
-                    let d = |l: &[f64; MAX_MOMENT + 1]| l[n + 1] - l[n - 1];
-                    legendre[n] = (d(&l1) - d(&l0)) / (2.0 * (2.0 * n as f64 + 1.0));
-                }
-                SegmentMoments { power, legendre }
-            }
-        }
-
-        fn legendre_values(x: f64) -> [f64; MAX_MOMENT + 1] {
-            let t = 2.0 * x - 1.0;
-            let mut p = [0.0; MAX_MOMENT + 1];
-            p[0] = 1.0;
-            p[1] = t;
-            for k in 1..MAX_MOMENT {
-                let kf = k as f64;
-                p[k + 1] = ((2.0 * kf + 1.0) * t * p[k] - kf * p[k - 1]) / (kf + 1.0);
-            }
-            p
-        }
-
-        /// The kernel ∫ xᵏ A⁽ᵃ⁾ B⁽ᵇ⁾ dx, if it was generated.
+        /// The kernel ∫ xᵏ A⁽ᵃ⁾ B⁽ᵇ⁾ dx, if it was generated (a look-up for
+        /// tests and generic integrals; assembly uses the typed blocks).
         pub fn kernel(a: Family, da: usize, b: Family, db: usize, k: usize) -> Option<&'static Kernel> {
             match (a, da, b, db, k) {
                 #(#arms)*
@@ -264,6 +488,10 @@ pub fn kernels_source() -> String {
         }
 
         #(#statics)*
+
+        #(#power_statics)*
+
+        #(#groups)*
 
         #peters
 
@@ -403,26 +631,10 @@ fn shape_tokens() -> TokenStream {
             /// functions at x into `out`; returns how many were written (fewer
             /// if the family has fewer functions, 0 for d > MAX_DERIVATIVE).
             pub fn eval(family: Family, derivative: usize, x: f64, out: &mut [f64]) -> usize {
-                let Some(t) = table(family, derivative) else { return 0 };
-                let n = out.len().min(t.len());
-                for (o, c) in out.iter_mut().zip(t.iter()).take(n) {
-                    *o = clenshaw(c, 2.0 * x - 1.0);
+                match table(family, derivative) {
+                    Some(t) => crate::support::eval_legendre_series(t, x, out),
+                    None => 0,
                 }
-                n
-            }
-
-            /// Σ cₖ Pₖ(t) by Clenshaw's recurrence with Pₖ₊₁ = ((2k+1) t Pₖ − k Pₖ₋₁)/(k+1).
-            fn clenshaw(c: &[f64], t: f64) -> f64 {
-                let (mut b1, mut b2) = (0.0, 0.0);
-                for k in (0..c.len()).rev() {
-                    let kf = k as f64;
-                    let alpha = (2.0 * kf + 1.0) * t / (kf + 1.0);
-                    let beta = -(kf + 1.0) / (kf + 2.0);
-                    let b0 = c[k] + alpha * b1 + beta * b2;
-                    b2 = b1;
-                    b1 = b0;
-                }
-                b1
             }
         }
     }
