@@ -68,9 +68,12 @@ fn oriented(a: Factor, b: Factor) -> (Factor, Factor, bool) {
     }
 }
 
-/// Highest power of x a term needs.
+/// Highest power of x a term needs. A run-time series is a Peters–He shape
+/// φ(r̄(x)) of degree ≤ GENERATED_ORDER, composed by Horner's rule on
+/// polynomials (`support::compose`), which carries one more, zero,
+/// coefficient.
 fn max_power(t: &Term) -> usize {
-    t.poly.len() - 1 + t.series.len() * crate::peters_he::GENERATED_ORDER as usize
+    t.poly.len() - 1 + t.series.len() * (crate::peters_he::GENERATED_ORDER as usize + 1)
 }
 
 /// Every kernel the blocks need, for every basis set, without duplicates.

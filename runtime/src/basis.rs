@@ -1,10 +1,10 @@
 //! The shape-function families a case selects, and segment-wise assembly of
-//! integrals from the generated kernels.
+//! the generated matrix blocks.
 
 use crate::case::{BasisKind, Case, ExpansionMethod, FlapRoot, Kind};
 use crate::section::{Segment, Span};
 use faer::Mat;
-use kernels::{Family, SegmentMoments};
+use kernels::{BasisSet, Family, Layout, SegmentMoments, Sink};
 
 /// The expansion of h, θ and the Wagner lag states (eqs. 3-4, 3-5, 3-42).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -88,6 +88,18 @@ impl Basis {
         }
     }
 
+    /// The generated basis set of these families. Every case's basis is one
+    /// of them ([`Basis::for_case`]); a hand-made `Basis` with another
+    /// combination of families is a programming error.
+    pub fn set(&self) -> BasisSet {
+        BasisSet::of(self.flap, self.torsion, self.lag).unwrap_or_else(|| {
+            panic!(
+                "no generated basis set has the families W {:?}, Θ {:?}, β {:?}",
+                self.flap, self.torsion, self.lag
+            )
+        })
+    }
+
     /// Structural degrees of freedom, nw + nt.
     pub fn size(&self) -> usize {
         self.nw + self.nt
@@ -128,10 +140,45 @@ impl<'a> Integrator<'a> {
         Integrator { span, moments }
     }
 
+    /// The moments of each segment of the span, in segment order.
+    pub fn moments(&self) -> &[SegmentMoments] {
+        &self.moments
+    }
+
+    /// Adds the generated block `block` (e.g. `kernels::structure::mass_ww`)
+    /// into `out`, offset by `at` (the block places itself within the
+    /// structural layout: W at 0, Θ at nw, lag functions at 0). `inputs`
+    /// gives each segment's inputs; `lag_terms` is the number of lag
+    /// functions β.
+    pub fn block<I>(
+        &self,
+        basis: &Basis,
+        lag_terms: usize,
+        block: BlockFn<I>,
+        inputs: &[I],
+        out: &mut Mat<f64>,
+        at: (usize, usize),
+    ) {
+        let layout = Layout {
+            nw: basis.nw,
+            nt: basis.nt,
+            ng: lag_terms,
+            length: self.span.length(),
+        };
+        let mut sink = At {
+            mat: out,
+            row0: at.0,
+            col0: at.1,
+        };
+        block(basis.set(), &layout, &self.moments, inputs, &mut sink);
+    }
+
     /// Adds Σ_segments ∫ w(x) A⁽ᵃ⁾(r) B⁽ᵇ⁾(r)ᵀ dr into `out` at (row0, col0),
     /// derivatives taken with respect to r. `weight` gives, per segment, the
     /// coefficients of w as a polynomial in x (lowest power first). Kernels
     /// are generated for one order of each pair; the other is its transpose.
+    /// A generic integral for tests: the assembly uses the typed blocks
+    /// ([`Integrator::block`]), which cannot miss a kernel.
     pub fn add(
         &self,
         out: &mut Mat<f64>,
@@ -173,18 +220,19 @@ impl<'a> Integrator<'a> {
     }
 }
 
-/// Product of two polynomials in x (coefficients lowest power first).
-pub fn poly_mul(a: &[f64], b: &[f64]) -> Vec<f64> {
-    let mut out = vec![0.0; (a.len() + b.len()).saturating_sub(1)];
-    for (i, x) in a.iter().enumerate() {
-        for (j, y) in b.iter().enumerate() {
-            out[i + j] += x * y;
-        }
-    }
-    out
+/// A generated block function: (basis set, layout, segment moments,
+/// per-segment inputs, where to add).
+pub type BlockFn<I> = fn(BasisSet, &Layout, &[SegmentMoments], &[I], &mut dyn Sink);
+
+/// A matrix seen from (row0, col0), as the generated blocks write.
+struct At<'m> {
+    mat: &'m mut Mat<f64>,
+    row0: usize,
+    col0: usize,
 }
 
-/// A polynomial times a constant.
-pub fn poly_scale(a: &[f64], s: f64) -> Vec<f64> {
-    a.iter().map(|x| x * s).collect()
+impl Sink for At<'_> {
+    fn add(&mut self, i: usize, j: usize, v: f64) {
+        self.mat[(self.row0 + i, self.col0 + j)] += v;
+    }
 }

@@ -11,16 +11,17 @@
 //!   (R/V_ref) M_in ż + D_in z = diag(fₙ tₙ) ∫₀¹ L/(ρV_ref²R) φₙ dr̄.
 //! One normalisation throughout, 1/(ρV_ref²R) per unit span (eqs. 3-103 and
 //! 3-106 disagree — errata). Every weight is a polynomial in x (φ of
-//! r̄ = (r_root + Lx)/R, U linear in x), so every block comes from the
-//! generated kernels.
+//! r̄ = (r_root + Lx)/R, U linear in x), so every block is a generated
+//! function (group `dynamic_inflow` of the generator's `integrands`, where
+//! the weights and signs are defined).
 
 use super::finite_state::{quasi_steady, LoadModel};
 use super::inflow::InflowModel;
-use crate::basis::{poly_mul, poly_scale, Factor, Integrator};
-use crate::section::Segment;
+use crate::basis::Integrator;
 use crate::solver::p_method::StateSpace;
 use crate::structure::Structure;
 use faer::Mat;
+use kernels::dynamic_inflow::{self as blocks, Inputs};
 use std::f64::consts::PI;
 
 /// Where the blade is and how fast the air is.
@@ -45,8 +46,7 @@ pub fn state_space(
     inflow: &InflowModel,
 ) -> StateSpace {
     let basis = &structure.basis;
-    let (nw, nt) = (basis.nw, basis.nt);
-    let n = nw + nt;
+    let n = basis.size();
     let nz = inflow.len();
     let (m, c, k) = quasi_steady(
         structure,
@@ -56,27 +56,21 @@ pub fn state_space(
         2.0 * PI,
         LoadModel::CirculatoryLift,
     );
-    let w = basis.flap_factor(0);
-    let th = basis.torsion_factor(0);
-    let one = Factor::ONE;
     let span = integrator.span;
-    let u = at.speed.to_vec();
-    let u2 = poly_mul(&u, &u);
     let vref = at.reference_speed;
     // r̄ = a₀ + a₁x.
     let rbar = [span.root / at.radius, span.length() / at.radius];
     let shapes: Vec<Vec<f64>> = inflow
         .states
         .iter()
-        .map(|s| compose(&s.shape, rbar))
+        .map(|s| kernels::support::compose(&s.shape, rbar))
         .collect();
     let trig: Vec<f64> = inflow
         .states
         .iter()
         .map(|s| s.trig.eval(at.azimuth))
         .collect();
-    let b = |s: &Segment| s.section.half_chord();
-    let a = |s: &Segment| s.section.elastic_axis;
+    let inputs = |phi, phi_col, f, t| segment_inputs(integrator, rho, at, phi, phi_col, f, t);
 
     // Structure ← inflow: L carries −2πρUb V_ref λ.
     let mut d = Mat::<f64>::zeros(n, nz);
@@ -85,16 +79,9 @@ pub fn state_space(
         if t == 0.0 {
             continue;
         }
-        let u_phi = poly_mul(&u, phi);
-        integrator.add(&mut d, 0, j, w, one, |s| {
-            poly_scale(&u_phi, -2.0 * PI * rho * vref * t * b(s))
-        });
-        integrator.add(&mut d, nw, j, th, one, |s| {
-            poly_scale(
-                &u_phi,
-                2.0 * PI * rho * vref * t * b(s) * b(s) * (0.5 + a(s)),
-            )
-        });
+        let inputs = inputs(phi, &[], 0.0, t);
+        integrator.block(basis, 0, blocks::state_lift_w, &inputs, &mut d, (0, j));
+        integrator.block(basis, 0, blocks::state_lift_t, &inputs, &mut d, (0, j));
     }
 
     // Inflow ← lift: p_n = tₙ/(ρV_ref²R²) ∫ L φₙ dr.
@@ -108,35 +95,23 @@ pub fn state_space(
         if f == 0.0 {
             continue;
         }
-        let u_phi = poly_mul(&u, phi);
-        let u2_phi = poly_mul(&u2, phi);
-        let mut row = Mat::<f64>::zeros(1, n);
-        integrator.add(&mut row, 0, 0, one, w, |s| {
-            poly_scale(&u_phi, -f * 2.0 * PI * rho * b(s))
-        });
-        integrator.add(&mut row, 0, nw, one, th, |s| {
-            poly_scale(&u_phi, -f * 2.0 * PI * rho * b(s) * b(s) * (0.5 - a(s)))
-        });
-        for q in 0..n {
-            cz[(i, q)] = row[(0, q)];
-        }
-        let mut row = Mat::<f64>::zeros(1, n);
-        integrator.add(&mut row, 0, nw, one, th, |s| {
-            poly_scale(&u2_phi, -f * 2.0 * PI * rho * b(s))
-        });
-        for q in 0..n {
-            kz[(i, q)] = row[(0, q)];
-        }
+        let row = inputs(phi, &[], f, 0.0);
+        integrator.block(basis, 0, blocks::forcing_velocity_w, &row, &mut cz, (i, 0));
+        integrator.block(basis, 0, blocks::forcing_velocity_t, &row, &mut cz, (i, 0));
+        integrator.block(
+            basis,
+            0,
+            blocks::forcing_displacement_t,
+            &row,
+            &mut kz,
+            (i, 0),
+        );
         for (j, phj) in shapes.iter().enumerate() {
             if trig[j] == 0.0 {
                 continue;
             }
-            let weight = poly_mul(&u_phi, phj);
-            let mut cell = Mat::<f64>::zeros(1, 1);
-            integrator.add(&mut cell, 0, 0, one, one, |s| {
-                poly_scale(&weight, f * 2.0 * PI * rho * b(s) * vref * trig[j])
-            });
-            gz[(i, j)] += cell[(0, 0)];
+            let cell = inputs(phi, phj, f, trig[j]);
+            integrator.block(basis, 0, blocks::forcing_inflow, &cell, &mut gz, (i, j));
         }
     }
     let ez = Mat::<f64>::from_fn(nz, nz, |i, j| at.radius / vref * inflow.mass[(i, j)]);
@@ -153,11 +128,31 @@ pub fn state_space(
     }
 }
 
-/// φ(a₀ + a₁x) as a polynomial in x (Horner on polynomials).
-fn compose(phi: &[f64], r: [f64; 2]) -> Vec<f64> {
-    phi.iter().rev().fold(vec![0.0], |acc, c| {
-        let mut next = poly_mul(&acc, &r);
-        next[0] += c;
-        next
-    })
+/// The inputs of every segment for one (row, column) state pair.
+fn segment_inputs<'a>(
+    integrator: &Integrator,
+    rho: f64,
+    at: &Frozen,
+    phi: &'a [f64],
+    phi_col: &'a [f64],
+    f: f64,
+    t: f64,
+) -> Vec<Inputs<'a>> {
+    integrator
+        .span
+        .segments
+        .iter()
+        .map(|s| Inputs {
+            rho,
+            b: s.section.half_chord(),
+            a: s.section.elastic_axis,
+            u0: at.speed[0],
+            u1: at.speed[1],
+            vref: at.reference_speed,
+            t,
+            f,
+            phi,
+            phi_col,
+        })
+        .collect()
 }

@@ -18,15 +18,15 @@
 //! The states are expanded along the span in the lag family γ (eqs. 3-42,
 //! 3-43) and every equation is projected on the shape functions (Galerkin).
 //! The airspeed may vary along the span as U = u₀ + u₁x (a rotor at ψ = 90°,
-//! eq. 4-30), so all weights are polynomials in x and every block comes from
-//! the generated kernels.
+//! eq. 4-30), so all weights are polynomials in x and every block is a
+//! generated function (group `lifting_line` of the generator's `integrands`,
+//! where the weights and signs below are defined).
 
-use crate::basis::{poly_mul, poly_scale, Basis, Integrator};
-use crate::section::Segment;
+use crate::basis::{Basis, BlockFn, Integrator};
 use crate::solver::p_method::StateSpace;
 use crate::structure::Structure;
 use faer::Mat;
-use std::f64::consts::PI;
+use kernels::lifting_line::{self as blocks, Inputs};
 
 /// The section state equations E ẏ + (U/b) F y = c ẇ and the lag κᵀy.
 #[derive(Clone, Debug, PartialEq)]
@@ -73,59 +73,63 @@ pub fn quasi_steady(
     loads: LoadModel,
 ) -> (Mat<f64>, Mat<f64>, Mat<f64>) {
     let basis: &Basis = &structure.basis;
-    let (nw, nt) = (basis.nw, basis.nt);
-    let n = nw + nt;
-    let w = basis.flap_factor(0);
-    let th = basis.torsion_factor(0);
-    let u = speed.to_vec();
-    let u2 = poly_mul(&u, &u);
-    let b = |s: &Segment| s.section.half_chord();
-    let a = |s: &Segment| s.section.elastic_axis;
-    let chat = move |s: &Segment| 0.5 * (cla / PI - 1.0) - a(s);
-    let nc = move |s: &Segment| PI * rho * b(s) * b(s);
-    let arm = |s: &Segment| b(s) * (a(s) + 0.5);
+    let n = basis.size();
+    let inputs = section_inputs(integrator, rho, speed, cla, 0.0);
+    let add = |block: BlockFn<Inputs>, out: &mut Mat<f64>| {
+        integrator.block(basis, 0, block, &inputs, out, (0, 0));
+    };
     let mut m = structure.mass.clone();
     let mut c = Mat::<f64>::zeros(n, n);
     let mut k = structure.stiffness.clone();
     match loads {
         LoadModel::Complete => {
             // Bending +∫ L_nc W, torsion −∫ M_nc Θ with M_nc about the elastic axis.
-            integrator.add(&mut m, 0, 0, w, w, |s| vec![nc(s)]);
-            integrator.add(&mut m, 0, nw, w, th, |s| vec![-nc(s) * b(s) * a(s)]);
-            integrator.add(&mut c, 0, nw, w, th, |s| poly_scale(&u, nc(s)));
-            integrator.add(&mut m, nw, 0, th, w, |s| vec![-nc(s) * b(s) * a(s)]);
-            integrator.add(&mut m, nw, nw, th, th, |s| {
-                vec![nc(s) * b(s) * b(s) * (0.125 + a(s) * a(s))]
-            });
-            integrator.add(&mut c, nw, nw, th, th, |s| {
-                poly_scale(&u, nc(s) * b(s) * (0.5 - a(s)))
-            });
+            add(blocks::noncirculatory_mass_ww, &mut m);
+            add(blocks::noncirculatory_mass_wt, &mut m);
+            add(blocks::noncirculatory_damping_wt, &mut c);
+            add(blocks::noncirculatory_mass_tw, &mut m);
+            add(blocks::noncirculatory_mass_tt, &mut m);
+            add(blocks::noncirculatory_damping_tt, &mut c);
         }
         LoadModel::CirculatoryLift => {
             // Torsion −∫ M_¼ Θ only.
-            integrator.add(&mut m, nw, 0, th, w, |s| vec![0.5 * nc(s) * b(s)]);
-            integrator.add(&mut c, nw, nw, th, th, |s| poly_scale(&u, nc(s) * b(s)));
-            integrator.add(&mut m, nw, nw, th, th, |s| {
-                vec![nc(s) * b(s) * b(s) * (0.125 - 0.5 * a(s))]
-            });
+            add(blocks::quarter_chord_mass_tw, &mut m);
+            add(blocks::quarter_chord_damping_tt, &mut c);
+            add(blocks::quarter_chord_mass_tt, &mut m);
         }
     }
     // Circulatory C_Lα ρUb w: bending +∫ L W, torsion −∫ b(a + ½) L Θ.
-    integrator.add(&mut c, 0, 0, w, w, |s| poly_scale(&u, cla * rho * b(s)));
-    integrator.add(&mut c, 0, nw, w, th, |s| {
-        poly_scale(&u, cla * rho * b(s) * b(s) * chat(s))
-    });
-    integrator.add(&mut k, 0, nw, w, th, |s| poly_scale(&u2, cla * rho * b(s)));
-    integrator.add(&mut c, nw, 0, th, w, |s| {
-        poly_scale(&u, -arm(s) * cla * rho * b(s))
-    });
-    integrator.add(&mut c, nw, nw, th, th, |s| {
-        poly_scale(&u, -arm(s) * cla * rho * b(s) * b(s) * chat(s))
-    });
-    integrator.add(&mut k, nw, nw, th, th, |s| {
-        poly_scale(&u2, -arm(s) * cla * rho * b(s))
-    });
+    add(blocks::circulatory_damping_ww, &mut c);
+    add(blocks::circulatory_damping_wt, &mut c);
+    add(blocks::circulatory_stiffness_wt, &mut k);
+    add(blocks::circulatory_damping_tw, &mut c);
+    add(blocks::circulatory_damping_tt, &mut c);
+    add(blocks::circulatory_stiffness_tt, &mut k);
     (m, c, k)
+}
+
+/// The lifting-line inputs of every segment.
+fn section_inputs(
+    integrator: &Integrator,
+    rho: f64,
+    speed: [f64; 2],
+    cla: f64,
+    kappa: f64,
+) -> Vec<Inputs> {
+    integrator
+        .span
+        .segments
+        .iter()
+        .map(|s| Inputs {
+            rho,
+            b: s.section.half_chord(),
+            a: s.section.elastic_axis,
+            cla,
+            u0: speed[0],
+            u1: speed[1],
+            kappa,
+        })
+        .collect()
 }
 
 /// The coupled state-space model of a structure with these section states.
@@ -141,45 +145,36 @@ pub fn state_space(
     lag_terms: usize,
 ) -> StateSpace {
     let basis: &Basis = &structure.basis;
-    let (nw, nt) = (basis.nw, basis.nt);
-    let n = nw + nt;
+    let (nw, n) = (basis.nw, basis.size());
     let ns = states.len();
     let ng = lag_terms;
     let nz = ns * ng;
-    let w = basis.flap_factor(0);
-    let th = basis.torsion_factor(0);
-    let g = basis.lag_factor(ng);
-    let u = speed.to_vec();
     let cla = states.lift_slope;
-    let b = |s: &Segment| s.section.half_chord();
-    let a = |s: &Segment| s.section.elastic_axis;
     let (m, c, k) = quasi_steady(structure, integrator, rho, speed, cla, LoadModel::Complete);
-    let chat = move |s: &Segment| 0.5 * (cla / PI - 1.0) - a(s);
-    let arm = |s: &Segment| b(s) * (a(s) + 0.5);
+    let inputs = section_inputs(integrator, rho, speed, cla, 0.0);
+    let add = |block: BlockFn<Inputs>, inputs: &[Inputs], out: &mut Mat<f64>, at| {
+        integrator.block(basis, ng, block, inputs, out, at);
+    };
 
     // Coupling to the states: L carries −C_Lα ρUb κᵀy.
     let mut d = Mat::<f64>::zeros(n, nz);
     for (j, kap) in states.kappa.iter().enumerate() {
-        integrator.add(&mut d, 0, j * ng, w, g, |s| {
-            poly_scale(&u, -cla * rho * b(s) * kap)
-        });
-        integrator.add(&mut d, nw, j * ng, th, g, |s| {
-            poly_scale(&u, arm(s) * cla * rho * b(s) * kap)
-        });
+        let inputs = section_inputs(integrator, rho, speed, cla, *kap);
+        add(blocks::lag_lift_w, &inputs, &mut d, (0, j * ng));
+        add(blocks::lag_lift_t, &inputs, &mut d, (0, j * ng));
     }
 
     // State equations projected on γ: E ⊗ ∫γγᵀ ẏ + F ⊗ ∫(U/b)γγᵀ y − c ⊗ ∫γ ẇ = 0,
     // ẇ = ḧ + Uθ̇ + b ĉ θ̈.
     let mut gamma = Mat::<f64>::zeros(ng, ng);
-    integrator.add(&mut gamma, 0, 0, g, g, |_| vec![1.0]);
+    add(blocks::lag_mass, &inputs, &mut gamma, (0, 0));
     let mut gamma_u = Mat::<f64>::zeros(ng, ng);
-    integrator.add(&mut gamma_u, 0, 0, g, g, |s| poly_scale(&u, 1.0 / b(s)));
-    let mut gw = Mat::<f64>::zeros(ng, nw);
-    integrator.add(&mut gw, 0, 0, g, w, |_| vec![1.0]);
-    let mut gt_acc = Mat::<f64>::zeros(ng, nt);
-    integrator.add(&mut gt_acc, 0, 0, g, th, |s| vec![b(s) * chat(s)]);
-    let mut gt_vel = Mat::<f64>::zeros(ng, nt);
-    integrator.add(&mut gt_vel, 0, 0, g, th, |_| u.clone());
+    add(blocks::lag_damping, &inputs, &mut gamma_u, (0, 0));
+    let mut g_acc = Mat::<f64>::zeros(ng, n);
+    add(blocks::lag_acceleration_w, &inputs, &mut g_acc, (0, 0));
+    add(blocks::lag_acceleration_t, &inputs, &mut g_acc, (0, 0));
+    let mut g_vel = Mat::<f64>::zeros(ng, n);
+    add(blocks::lag_velocity_t, &inputs, &mut g_vel, (0, 0));
 
     let mut ez = Mat::<f64>::zeros(nz, nz);
     let mut gz = Mat::<f64>::zeros(nz, nz);
@@ -195,12 +190,11 @@ pub fn state_space(
             }
         }
         for p in 0..ng {
-            for q in 0..nw {
-                mz[(i * ng + p, q)] = -states.c[i] * gw[(p, q)];
+            for q in 0..n {
+                mz[(i * ng + p, q)] = -states.c[i] * g_acc[(p, q)];
             }
-            for q in 0..nt {
-                mz[(i * ng + p, nw + q)] = -states.c[i] * gt_acc[(p, q)];
-                cz[(i * ng + p, nw + q)] = -states.c[i] * gt_vel[(p, q)];
+            for q in nw..n {
+                cz[(i * ng + p, q)] = -states.c[i] * g_vel[(p, q)];
             }
         }
     }

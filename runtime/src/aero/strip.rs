@@ -13,7 +13,6 @@
 use crate::basis::{Basis, Integrator};
 use crate::quadrature::SpanQuadrature;
 use crate::section::Section;
-use crate::section::Segment;
 use faer::{c64, Mat};
 
 /// Per-unit-span load coefficients of one section: (L_h, L_θ, M_h, M_θ) with
@@ -37,7 +36,8 @@ pub fn section_coefficients(rho: f64, b: f64, a: f64, speed: f64, omega: f64, c:
 /// The generalized aerodynamic force F (so that −ω²Mq + Kq = Fq) of a wing in
 /// a uniform stream U, with `deficiency(k)` the lift deficiency at the local
 /// reduced frequency k = bω/U. Section properties are constant on each
-/// segment, so every block is a weighted sum of generated kernels.
+/// segment, so every block is a generated function (group `strip` of the
+/// generator's `integrands`).
 pub fn wing_force(
     integrator: &Integrator,
     basis: &Basis,
@@ -46,38 +46,48 @@ pub fn wing_force(
     omega: f64,
     deficiency: &dyn Fn(f64) -> c64,
 ) -> Mat<c64> {
-    let (nw, nt) = (basis.nw, basis.nt);
-    let n = nw + nt;
-    let coefficients = |s: &Segment| {
-        let b = s.section.half_chord();
-        // In still air the circulatory terms vanish with U; C is then not
-        // evaluated (its k → ∞ limit is ½).
-        let c = if speed > 0.0 {
-            deficiency(b * omega / speed)
-        } else {
-            c64::new(0.5, 0.0)
-        };
-        section_coefficients(rho, b, s.section.elastic_axis, speed, omega, c)
+    use kernels::strip::{self as blocks, Inputs};
+    let n = basis.size();
+    let coefficients: Vec<[c64; 4]> = integrator
+        .span
+        .segments
+        .iter()
+        .map(|s| {
+            let b = s.section.half_chord();
+            // In still air the circulatory terms vanish with U; C is then not
+            // evaluated (its k → ∞ limit is ½).
+            let c = if speed > 0.0 {
+                deficiency(b * omega / speed)
+            } else {
+                c64::new(0.5, 0.0)
+            };
+            section_coefficients(rho, b, s.section.elastic_axis, speed, omega, c)
+        })
+        .collect();
+    // The real and the imaginary parts, each through the same blocks.
+    let part = |f: fn(c64) -> f64| -> Mat<f64> {
+        let inputs: Vec<Inputs> = coefficients
+            .iter()
+            .map(|c| Inputs {
+                l_h: f(c[0]),
+                l_theta: f(c[1]),
+                m_h: f(c[2]),
+                m_theta: f(c[3]),
+            })
+            .collect();
+        let mut out = Mat::<f64>::zeros(n, n);
+        for block in [
+            blocks::force_ww,
+            blocks::force_wt,
+            blocks::force_tw,
+            blocks::force_tt,
+        ] {
+            integrator.block(basis, 0, block, &inputs, &mut out, (0, 0));
+        }
+        out
     };
-    let w = basis.flap_factor(0);
-    let th = basis.torsion_factor(0);
-    let mut re = Mat::<f64>::zeros(n, n);
-    let mut im = Mat::<f64>::zeros(n, n);
-    // (row factor, column factor, row offset, column offset, coefficient index, sign)
-    let blocks = [
-        (w, w, 0, 0, 0, -1.0),
-        (w, th, 0, nw, 1, -1.0),
-        (th, w, nw, 0, 2, 1.0),
-        (th, th, nw, nw, 3, 1.0),
-    ];
-    for (a, b, r0, c0, idx, sign) in blocks {
-        integrator.add(&mut re, r0, c0, a, b, |s| {
-            vec![sign * coefficients(s)[idx].re]
-        });
-        integrator.add(&mut im, r0, c0, a, b, |s| {
-            vec![sign * coefficients(s)[idx].im]
-        });
-    }
+    let re = part(|c| c.re);
+    let im = part(|c| c.im);
     Mat::from_fn(n, n, |i, j| c64::new(re[(i, j)], im[(i, j)]))
 }
 
