@@ -241,7 +241,8 @@ pub fn poly_mul(a: &[f64], b: &[f64]) -> Vec<f64> {
 }
 
 /// φ(a₀ + a₁x) as a polynomial in x (Horner on polynomials): a radial shape
-/// in r̄ = (r_root + L x)/R, given by its monomial coefficients in r̄.
+/// in r̄ = (r_root + L x)/R, given by its monomial coefficients in r̄. The
+/// result has one coefficient more than `phi`, the highest zero.
 pub fn compose(phi: &[f64], r: [f64; 2]) -> Vec<f64> {
     phi.iter().rev().fold(vec![0.0], |acc, c| {
         let mut next = poly_mul(&acc, &r);
@@ -287,10 +288,11 @@ mod tests {
             poly_mul(&[1.0, 2.0], &[3.0, 0.0, 1.0]),
             [3.0, 6.0, 1.0, 2.0]
         );
-        // φ(r̄) = 1 − r̄², r̄ = 0.5 + 0.25x: 0.75 − 0.25x − 0.0625x².
+        // φ(r̄) = 1 − r̄², r̄ = 0.5 + 0.25x: 0.75 − 0.25x − 0.0625x² (and the
+        // zero coefficient that Horner's first step carries).
         assert_eq!(
             compose(&[1.0, 0.0, -1.0], [0.5, 0.25]),
-            [0.75, -0.25, -0.0625]
+            [0.75, -0.25, -0.0625, 0.0]
         );
     }
 

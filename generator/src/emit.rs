@@ -266,15 +266,15 @@ fn term_tokens(block: &Block, t: &Term, set: (Family, Family, Family)) -> TokenS
         quote! { #(#adds)* }
     } else {
         let poly = t.poly.iter().map(expr_tokens);
-        let mut w = quote! { &[#(#poly),*][..] };
+        let mut w = quote! { [#(#poly),*][..] };
         for s in &t.series {
             let s = ident(s);
-            w = quote! { &poly_mul(#w, p.#s) };
+            w = quote! { poly_mul(&#w, p.#s) };
         }
         let table = powers_name(ka, kb);
         let c = coef.unwrap_or_else(|| quote! { 1.0 });
         quote! {
-            for (k, c) in (#w).iter().enumerate() {
+            for (k, c) in #w.iter().enumerate() {
                 t.add(#table[k], mom, (c * #c) * scale);
             }
         }

@@ -751,3 +751,37 @@ fn dynamic_inflow() -> Group {
 pub fn groups() -> Vec<Group> {
     vec![structure(), strip(), lifting_line(), dynamic_inflow()]
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn speed_squared_expands_as_a_convolution() {
+        let u2 = poly_mul(&speed(), &speed());
+        assert_eq!(u2.len(), 3);
+        assert_eq!(u2[0], v("u0") * v("u0"));
+        assert_eq!(u2[1], v("u0") * v("u1") + v("u1") * v("u0"));
+        assert_eq!(u2[2], v("u1") * v("u1"));
+    }
+
+    #[test]
+    fn every_block_is_placed_by_its_shapes_and_reads_declared_inputs() {
+        for g in groups() {
+            let declared: Vec<&str> = g.inputs.iter().chain(&g.series).map(|i| i.0).collect();
+            for b in &g.blocks {
+                assert!(!b.terms.is_empty(), "{}", b.name);
+                for t in &b.terms {
+                    assert_eq!((t.a.dof, t.b.dof), (b.rows, b.cols), "{}", b.name);
+                    let mut used = Vec::new();
+                    t.poly.iter().for_each(|e| e.inputs(&mut used));
+                    if let Some(c) = &t.coef {
+                        c.inputs(&mut used);
+                    }
+                    used.extend(&t.series);
+                    assert!(used.iter().all(|u| declared.contains(u)), "{}", b.name);
+                }
+            }
+        }
+    }
+}

@@ -1,7 +1,8 @@
 //! Build-time generator of aeroflutter's matrix-assembly kernels.
 //!
 //! Exact rational polynomial algebra ([`poly`]), the shape-function bases of
-//! the theory ([`bases`]), the integrand definitions ([`integrands`]), the
+//! the theory ([`bases`]), the matrix blocks with their weights, signs and
+//! placement ([`integrands`]), the
 //! Peters–He radial functions and influence coefficients ([`peters_he`]) and
 //! the emitter ([`emit`]) that writes them out as Rust.
 
