@@ -243,8 +243,8 @@ fn bisect_increases(
 
 #[cfg(test)]
 mod tests {
-    use crate::case::{self, Method, Override};
     use super::analyse;
+    use crate::case::{self, Method, Override};
     use std::path::Path;
 
     const BLADE: &str = "title = \"t\"\n[structure]\nkind = \"rotor\"\nlength = 6.0\nroot = 0.3\nflap = \"clamped\"\nblades = 4\nrotor_speed_rpm = 200.0\n[structure.section]\nmass_per_length = 10.0\nchord = 0.4\ncg_offset = 0.02\npolar_inertia = 0.2\nei = 1e5\ngj = 1e4\nelastic_axis = -0.4\n[expansion]\nbasis = \"legendre\"\nbending_terms = 6\ntorsion_terms = 6\n[sweep]\nvariable = \"rotor_speed\"\nfrom = 100.0\nto = 900.0\npoints = 17\n";

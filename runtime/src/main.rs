@@ -4,12 +4,14 @@ use aeroflutter::case::{self, Case, Override};
 use aeroflutter::error::{AnalysisError, Error, InputError};
 use aeroflutter::flutter::{self, FlutterAnalysis};
 use aeroflutter::model::Model;
-use aeroflutter::operating::{rad_s_to_rpm, rpm_to_rad_s};
-use aeroflutter::modes::Mode;
+use aeroflutter::operating::rpm_to_rad_s;
+use aeroflutter::parameter_sweep::{self, SweptKey};
 use aeroflutter::report;
+use aeroflutter::report::documents::{
+    to_json, FanDocument, FlutterDocument, ModesDocument, StudyDocument,
+};
 use aeroflutter::report::{output, plot};
 use clap::{ArgGroup, Args, Parser, Subcommand};
-use serde_json::json;
 use std::fmt::Display;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
@@ -59,18 +61,24 @@ impl MethodArgs {
         let mut out = Vec::new();
         if let Some(m) = &self.method {
             let value = toml::Value::String(m.clone());
-            out.push(("--method", Override {
-                key: "analysis.method".into(),
-                value,
-            }));
+            out.push((
+                "--method",
+                Override {
+                    key: "analysis.method".into(),
+                    value,
+                },
+            ));
         }
         if let Some(n) = self.states {
             let n = positive_integer(file, "--states", n)?;
             let value = toml::Value::Integer(n as i64);
-            out.push(("--states", Override {
-                key: "analysis.states".into(),
-                value,
-            }));
+            out.push((
+                "--states",
+                Override {
+                    key: "analysis.states".into(),
+                    value,
+                },
+            ));
         }
         Ok(out)
     }
@@ -409,12 +417,9 @@ fn run(cli: &Cli) -> Result<(), Error> {
             let modes = model.modes(omega)?;
             let modes = &modes[..count.min(modes.len())];
             if common.json {
-                emit(&format!(
-                    "{}\n",
-                    serde_json::to_string_pretty(&modes_json(modes)).unwrap_or_default()
-                ))
+                emit(&to_json(&ModesDocument::new(modes)))
             } else {
-                emit(&modes_table(&case, omega, modes))
+                emit(&report::modes::table(&case, omega, modes))
             }
         }
         Command::Flutter {
@@ -460,11 +465,7 @@ fn run(cli: &Cli) -> Result<(), Error> {
                 write_file(path, text.as_bytes())?;
             }
             if common.json {
-                emit(&format!(
-                    "{}\n",
-                    serde_json::to_string_pretty(&report::flutter::analysis_json(&case, &analysis))
-                        .unwrap_or_default()
-                ))
+                emit(&to_json(&FlutterDocument::new(&case, &analysis)))
             } else {
                 emit(&report::flutter::table(&case, &analysis))
             }
@@ -513,79 +514,23 @@ fn fan(
     }
     let speeds = parse_range(rpm).map_err(|m| usage(&common.case, "--rpm", m))?;
     check_outputs(&common.case, &[("--csv", csv), ("--plot", plot_path)])?;
-    let mut table: Vec<Vec<Mode>> = Vec::with_capacity(speeds.len());
-    for r in &speeds {
-        let modes = model.modes(rpm_to_rad_s(*r))?;
-        table.push(modes.into_iter().take(count).collect());
-    }
+    let fan = aeroflutter::fan::fan(&model, &speeds, count)?;
     let mut files = Vec::new();
     if let Some(path) = csv {
-        let mut out =
-            String::from("rotor_speed_rpm,mode,kind,frequency_rad_s,frequency_hz,per_rev\n");
-        for (r, modes) in speeds.iter().zip(&table) {
-            for m in modes {
-                let per_rev = if *r > 0.0 {
-                    m.frequency / rpm_to_rad_s(*r)
-                } else {
-                    f64::NAN
-                };
-                out.push_str(&format!(
-                    "{r},{},{},{},{},{per_rev}\n",
-                    m.index,
-                    m.kind.name(),
-                    m.frequency,
-                    m.frequency_hz()
-                ));
-            }
-        }
-        files.push((path, out));
+        files.push((path, report::fan::csv(&fan)));
     }
     if let Some(path) = plot_path {
-        let n = table.iter().map(Vec::len).min().unwrap_or(0);
-        let fan = plot::FanPlot {
-            title: format!("{}: fan diagram", case.title),
-            rpm: speeds.clone(),
-            modes: (0..n)
-                .map(|i| {
-                    let kind = table.last().map(|m| m[i].kind.name()).unwrap_or("");
-                    (
-                        format!("mode {} ({kind})", i + 1),
-                        table.iter().map(|m| m[i].frequency).collect(),
-                    )
-                })
-                .collect(),
-            per_rev: 8,
-            nominal_rpm: Some(rad_s_to_rpm(model.nominal_rotor_speed())),
-        };
-        files.push((path, plot::fan_svg(&fan, 900, 600).map_err(plot_error)?));
+        let p = report::fan::plot(&case, &fan, model.nominal_rotor_speed());
+        files.push((path, plot::fan_svg(&p, 900, 600).map_err(plot_error)?));
     }
     for (path, text) in &files {
         write_file(path, text.as_bytes())?;
     }
     if common.json {
-        let rows: Vec<_> = speeds
-            .iter()
-            .zip(&table)
-            .map(|(r, m)| json!({"rotor_speed_rpm": r, "modes": modes_json(m)["modes"]}))
-            .collect();
-        return emit(&format!(
-            "{}\n",
-            serde_json::to_string_pretty(&json!({ "fan": rows })).unwrap_or_default()
-        ));
+        emit(&to_json(&FanDocument::new(&fan)))
+    } else {
+        emit(&report::fan::table(&fan, count))
     }
-    let mut out = format!("{:>12}", "Ω (rpm)");
-    for i in 0..count {
-        out.push_str(&format!("{:>14}", format!("ω{} (rad/s)", i + 1)));
-    }
-    out.push('\n');
-    for (r, modes) in speeds.iter().zip(&table) {
-        out.push_str(&format!("{r:>12.2}"));
-        for m in modes {
-            out.push_str(&format!("{:>14.3}", m.frequency));
-        }
-        out.push('\n');
-    }
-    emit(&out)
 }
 
 /// Writes a template case, whole or not at all; refuses to replace an
@@ -602,11 +547,8 @@ fn init(path: &Path, template: &str, force: bool) -> Result<(), Error> {
     write_file(path, template.as_bytes())
 }
 
-/// The swept key, its values (number and TOML value) and the fixed overrides.
-type SweptKey = (String, Vec<(f64, toml::Value)>, Vec<Override>);
-
 /// The swept key and its values, and the fixed overrides, from the --set options.
-fn sweep_overrides(common: &Common) -> Result<SweptKey, Error> {
+fn sweep_overrides(common: &Common) -> Result<(SweptKey, Vec<Override>), Error> {
     let file = &common.case;
     let listed: Vec<&String> = common
         .set
@@ -663,7 +605,7 @@ fn sweep_overrides(common: &Common) -> Result<SweptKey, Error> {
         .filter(|s| **s != swept)
         .map(|s| Override::parse(s).map_err(|m| InputError::new(file, None, None, m).into()))
         .collect::<Result<Vec<_>, Error>>()?;
-    Ok((key, values, fixed))
+    Ok((SweptKey { key, values }, fixed))
 }
 
 /// `aeroflutter sweep`: one flutter analysis per value of a case key. A value
@@ -675,28 +617,19 @@ fn sweep(
     plot_path: Option<&Path>,
     csv: Option<&Path>,
 ) -> Result<(), Error> {
-    use rayon::prelude::*;
     use std::io::IsTerminal;
     let file = &common.case;
-    let (key, tokens, fixed) = sweep_overrides(common)?;
-    let values: Vec<f64> = tokens.iter().map(|t| t.0).collect();
+    let (swept, fixed) = sweep_overrides(common)?;
+    let key = swept.key.as_str();
+    let values: Vec<f64> = swept.values.iter().map(|t| t.0).collect();
     let text = std::fs::read_to_string(file).map_err(|e| {
         InputError::new(file, None, None, format!("cannot read the case file ({e})"))
     })?;
-    case::check_numeric_key(&text, &key).map_err(|m| usage(file, &key, m))?;
+    case::check_numeric_key(&text, key).map_err(|m| usage(file, key, m))?;
     let options = analysis.overrides(file)?;
-    let cases: Vec<Result<Case, Error>> = tokens
-        .iter()
-        .map(|(_, value)| {
-            let mut overrides = fixed.clone();
-            overrides.extend(options.iter().map(|(_, o)| o.clone()));
-            overrides.push(Override {
-                key: key.clone(),
-                value: value.clone(),
-            });
-            case::parse(file, &text, &overrides).map_err(Error::from)
-        })
-        .collect();
+    let mut overrides = fixed;
+    overrides.extend(options.iter().map(|(_, o)| o.clone()));
+    let cases = parameter_sweep::cases(file, &text, &swept, &overrides);
     // Every value shares the case's method: the swept key is numeric.
     let method = match cases.iter().find_map(|c| c.as_ref().ok()) {
         Some(c) => {
@@ -711,17 +644,11 @@ fn sweep(
         b.set_message(format!("sweeping {key}"));
         b
     });
-    let runs: Vec<Result<(&Case, FlutterAnalysis), Error>> = cases
-        .par_iter()
-        .map(|c| {
-            let c = c.as_ref().map_err(Clone::clone)?;
-            let r = flutter::analyse(c);
-            if let Some(b) = &bar {
-                b.inc(1);
-            }
-            Ok((c, r?))
-        })
-        .collect();
+    let runs = parameter_sweep::analyse_all(&cases, &|| {
+        if let Some(b) = &bar {
+            b.inc(1);
+        }
+    });
     if let Some(b) = &bar {
         b.finish_and_clear();
     }
@@ -744,93 +671,26 @@ fn sweep(
             )),
         }
     }
-    let done: Vec<(f64, &Case, &FlutterAnalysis)> = values
-        .iter()
-        .zip(&runs)
-        .filter_map(|(v, r)| r.as_ref().ok().map(|(c, a)| (*v, *c, a)))
-        .collect();
-    let Some(&(_, c0, a0)) = done.first() else {
+    let Some((c0, a0)) = runs.iter().find_map(|r| r.as_ref().ok()) else {
         return Err(first_error(runs));
     };
+    let name = method.name();
     let mut files = Vec::new();
     if let Some(path) = csv {
-        let mut out = format!(
-            "{key},{},frequency_rad_s,frequency_hz,mode,kind\n",
-            boundary_column(a0)
-        );
-        for (v, _, a) in &done {
-            for p in &a.flutter {
-                out.push_str(&format!(
-                    "{v},{},{},{},{},{}\n",
-                    report::flutter::display_speed(a.variable, p.speed),
-                    p.frequency,
-                    p.frequency / (2.0 * std::f64::consts::PI),
-                    p.mode,
-                    p.kind.name()
-                ));
-            }
-        }
-        files.push((path, out));
+        files.push((path, report::study::csv(key, a0.variable, &values, &runs)));
     }
     if let Some(path) = plot_path {
-        let (var, unit) = report::flutter::variable_label(a0.variable);
-        let sp = plot::SweepPlot {
-            title: format!("{}: flutter boundary against {key}", c0.title),
-            x_label: key.clone(),
-            // Lower-case the first word only: "Ω" must not become "ω".
-            y_label: format!("Flutter {}{} ({unit})", var[..1].to_lowercase(), &var[1..]),
-            curves: vec![plot::SweepCurve {
-                name: method.name().to_string(),
-                x: values.clone(),
-                y: runs
-                    .iter()
-                    .map(|r| {
-                        let (_, a) = r.as_ref().ok()?;
-                        let p = a.flutter.first()?;
-                        Some(report::flutter::display_speed(a.variable, p.speed))
-                    })
-                    .collect(),
-            }],
-        };
-        files.push((path, plot::sweep_svg(&sp, 900, 600).map_err(plot_error)?));
+        let p = report::study::plot(c0, key, name, a0.variable, &values, &runs);
+        files.push((path, plot::sweep_svg(&p, 900, 600).map_err(plot_error)?));
     }
     for (path, text) in &files {
         write_file(path, text.as_bytes())?;
     }
     if common.json {
-        let rows: Vec<_> = values
-            .iter()
-            .zip(&runs)
-            .map(|(v, r)| match r {
-                Ok((c, a)) => json!({
-                    "value": v,
-                    "flutter": a.flutter.iter().map(|p| report::flutter::point_json(c, a, p)).collect::<Vec<_>>(),
-                    "divergence": a.divergence.iter().map(|p| report::flutter::divergence_json(c, a, p)).collect::<Vec<_>>(),
-                    "warnings": a.warnings,
-                }),
-                Err(e) => json!({
-                    "value": v,
-                    "error": e.to_string(),
-                    "flutter": null,
-                    "divergence": null,
-                    "warnings": [],
-                }),
-            })
-            .collect();
-        let doc = json!({ "key": key, "method": method.name(), "sweep": rows });
-        return emit(&format!(
-            "{}\n",
-            serde_json::to_string_pretty(&doc).unwrap_or_default()
-        ));
+        emit(&to_json(&StudyDocument::new(key, name, &values, &runs)))
+    } else {
+        emit(&report::study::table(c0, key, name, &values, &runs))
     }
-    let mut out = format!("{} — {} over {key}\n", c0.title, method.name());
-    for (v, r) in values.iter().zip(&runs) {
-        match r {
-            Ok((_, a)) => out.push_str(&format!("{key} = {v}: {}\n", report::flutter::summary(a))),
-            Err(e) => out.push_str(&format!("{key} = {v}: failed: {e}\n")),
-        }
-    }
-    emit(&out)
 }
 
 /// The first error of a list in which every entry failed.
@@ -839,15 +699,6 @@ fn first_error<T>(results: Vec<Result<T, Error>>) -> Error {
         .into_iter()
         .find_map(Result::err)
         .unwrap_or_else(|| Error::Analysis(AnalysisError("the sweep has no values".into())))
-}
-
-/// The CSV column of the flutter boundary.
-fn boundary_column(a: &FlutterAnalysis) -> &'static str {
-    match a.variable {
-        case::SweepVariable::Airspeed => "flutter_airspeed_m_s",
-        case::SweepVariable::RotorSpeed => "flutter_rotor_speed_rpm",
-        case::SweepVariable::ForwardSpeed => "flutter_forward_speed_m_s",
-    }
 }
 
 fn plot_error(e: plot::PlotError) -> Error {
@@ -874,43 +725,4 @@ fn parse_range(s: &str) -> Result<Vec<f64>, String> {
     Ok((0..n)
         .map(|i| from + (to - from) * i as f64 / (n - 1) as f64)
         .collect())
-}
-
-fn modes_json(modes: &[Mode]) -> serde_json::Value {
-    json!({
-        "modes": modes.iter().map(|m| json!({
-            "index": m.index,
-            "frequency_rad_s": m.frequency,
-            "frequency_hz": m.frequency_hz(),
-            "kind": m.kind.name(),
-            "flap_energy_share": m.flap_share,
-        })).collect::<Vec<_>>()
-    })
-}
-
-/// The terminal table of `modes`.
-fn modes_table(case: &Case, omega: f64, modes: &[Mode]) -> String {
-    let mut out = format!("{}\n", case.title);
-    if omega > 0.0 {
-        out.push_str(&format!(
-            "rotor speed {:.2} rpm ({:.3} rad/s)\n",
-            rad_s_to_rpm(omega),
-            omega
-        ));
-    }
-    out.push_str(&format!(
-        "{:>5} {:>14} {:>12} {:>9} {:>12}\n",
-        "mode", "ω (rad/s)", "f (Hz)", "kind", "flap share"
-    ));
-    for m in modes {
-        out.push_str(&format!(
-            "{:>5} {:>14.3} {:>12.4} {:>9} {:>11.0}%\n",
-            m.index,
-            m.frequency,
-            m.frequency_hz(),
-            m.kind.name(),
-            100.0 * m.flap_share
-        ));
-    }
-    out
 }

@@ -58,9 +58,7 @@ impl Schedule {
         match self.variable {
             SweepVariable::Airspeed => Operating::wing(parameter),
             SweepVariable::RotorSpeed => Operating::rotor(parameter, self.forward_speed),
-            SweepVariable::ForwardSpeed => {
-                Operating::rotor(self.nominal_rotor_speed, parameter)
-            }
+            SweepVariable::ForwardSpeed => Operating::rotor(self.nominal_rotor_speed, parameter),
         }
     }
 
@@ -114,17 +112,12 @@ fn method<'a>(
             blades,
             frequency_ratio,
         }),
-        TheorySettings::Wagner { aspect_ratio } => {
-            finite_state(wagner::jones_states(aspect_ratio))
-        }
-        TheorySettings::Peters2d { states } => {
-            finite_state(peters_2d::section_states(states).map_err(|m| {
-                InputError::new(&case.file, Some("analysis.states"), None, m)
-            })?)
-        }
-        TheorySettings::PittPeters { inflow_ratio } => {
-            inflow(InflowKind::PittPeters, inflow_ratio)
-        }
+        TheorySettings::Wagner { aspect_ratio } => finite_state(wagner::jones_states(aspect_ratio)),
+        TheorySettings::Peters2d { states } => finite_state(
+            peters_2d::section_states(states)
+                .map_err(|m| InputError::new(&case.file, Some("analysis.states"), None, m))?,
+        ),
+        TheorySettings::PittPeters { inflow_ratio } => inflow(InflowKind::PittPeters, inflow_ratio),
         TheorySettings::PetersHe {
             states,
             inflow_ratio,

@@ -29,7 +29,11 @@ fn graph() -> BTreeMap<String, BTreeSet<String>> {
     let mut graph = BTreeMap::new();
     for entry in std::fs::read_dir(&src).expect("runtime/src") {
         let path = entry.expect("an entry").path();
-        let name = path.file_stem().expect("a name").to_string_lossy().to_string();
+        let name = path
+            .file_stem()
+            .expect("a name")
+            .to_string_lossy()
+            .to_string();
         if ["lib", "main"].contains(&name.as_str()) {
             continue;
         }
@@ -58,7 +62,10 @@ fn graph() -> BTreeMap<String, BTreeSet<String>> {
 fn no_two_modules_import_each_other() {
     let g = graph();
     for (m, uses) in &g {
-        println!("{m} -> {}", uses.iter().cloned().collect::<Vec<_>>().join(", "));
+        println!(
+            "{m} -> {}",
+            uses.iter().cloned().collect::<Vec<_>>().join(", ")
+        );
     }
     let g = &g;
     let mutual: Vec<(String, String)> = g
@@ -69,6 +76,9 @@ fn no_two_modules_import_each_other() {
                 .map(move |b| (a.clone(), b.clone()))
         })
         .collect();
-    assert!(mutual.is_empty(), "modules importing each other: {mutual:?}");
+    assert!(
+        mutual.is_empty(),
+        "modules importing each other: {mutual:?}"
+    );
     assert!(g.contains_key("problem") && g["flutter"].contains("problem"));
 }

@@ -4,8 +4,8 @@
 mod common;
 
 use aeroflutter::case::{self, Case, Override};
-use aeroflutter::problem::TRACKED_MODES;
 use aeroflutter::model::Model;
+use aeroflutter::problem::TRACKED_MODES;
 use common::{case, run, s, stderr};
 
 /// Goland at sea level in the monomial basis with 11 + 11 terms used to give

@@ -238,7 +238,12 @@ impl StateSpaceAero for InflowTheory<'_> {
                 .map_err(|e| AnalysisError(e.clone()))?;
             (at.forward_speed, model)
         } else {
-            let flow = blade_flow(at.rotor_speed, at.forward_speed, span.tip, self.inflow_ratio);
+            let flow = blade_flow(
+                at.rotor_speed,
+                at.forward_speed,
+                span.tip,
+                self.inflow_ratio,
+            );
             on_rotor = self.inflow(&flow).map_err(AnalysisError)?;
             (at.rotor_speed * span.tip, &on_rotor)
         };

@@ -95,7 +95,6 @@ impl HarmonicAero for StripTheory<'_> {
     }
 }
 
-
 /// Per-unit-span load coefficients of one section: (L_h, L_θ, M_h, M_θ) with
 /// L = L_h h + L_θ θ and M = M_h h + M_θ θ.
 pub fn section_coefficients(rho: f64, b: f64, a: f64, speed: f64, omega: f64, c: c64) -> [c64; 4] {

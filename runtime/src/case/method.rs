@@ -92,6 +92,9 @@ mod tests {
             assert_eq!(v, m);
         }
         let e = serde_json::from_value::<Method>(serde_json::json!("theodorsen")).unwrap_err();
-        assert!(e.to_string().contains("unknown variant `theodorsen`"), "{e}");
+        assert!(
+            e.to_string().contains("unknown variant `theodorsen`"),
+            "{e}"
+        );
     }
 }

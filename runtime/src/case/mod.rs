@@ -24,9 +24,9 @@ pub use settings::{
 };
 
 use crate::error::InputError;
+use crate::section::Span;
 use schemars::JsonSchema;
 use serde::Deserialize;
-use crate::section::Span;
 use std::path::{Path, PathBuf};
 
 /// Largest term count per shape-function family the kernels were generated for.
@@ -148,11 +148,20 @@ pub fn parse(path: &Path, text: &str, overrides: &[Override]) -> Result<Case, In
         overrides::apply(&mut table, o)
             .map_err(|m| InputError::new(path, Some(&o.key), None, format!("--set: {m}")))?;
     }
-    let invalid =
-        |(key, msg): Invalid| locate(InputError::new(path, Some(&key), None, msg), text, overrides);
+    let invalid = |(key, msg): Invalid| {
+        locate(
+            InputError::new(path, Some(&key), None, msg),
+            text,
+            overrides,
+        )
+    };
     raw::check_tables(&table).map_err(invalid)?;
     let raw = raw::read(table).map_err(|(key, msg)| {
-        locate(InputError::new(path, key.as_deref(), None, msg), text, overrides)
+        locate(
+            InputError::new(path, key.as_deref(), None, msg),
+            text,
+            overrides,
+        )
     })?;
     validate::validate(path, raw).map_err(invalid)
 }

@@ -1,12 +1,10 @@
-//! Reports of a flutter analysis: the JSON document, the CSV of every root,
-//! the terminal summary, and the V-g / V-ω and root-locus plots.
+//! Reports of a flutter analysis: the CSV of every root, the terminal
+//! summary and table, and the V-g / V-ω and root-locus plots.
 
-use crate::case::{Case, Kind, SweepVariable};
+use crate::case::{Case, SweepVariable};
 use crate::flutter::{FlutterAnalysis, Verdict};
 use crate::operating::rad_s_to_rpm;
 use crate::report::plot;
-use crate::solver::{Branch, DivergencePoint, FlutterPoint, Root};
-use serde_json::{json, Value};
 use std::f64::consts::PI;
 
 /// Name and unit of the swept quantity.
@@ -24,94 +22,6 @@ pub fn display_speed(v: SweepVariable, speed: f64) -> f64 {
         SweepVariable::RotorSpeed => rad_s_to_rpm(speed),
         _ => speed,
     }
-}
-
-/// Where a point lies, in the keys DESIGN.md's JSON contract gives it:
-/// airspeed of a wing, rotor speed (and ratio, tip speed) or forward speed
-/// of a rotor.
-fn place_json(case: &Case, a: &FlutterAnalysis, speed: f64) -> Value {
-    match (case.kind, a.variable) {
-        (Kind::Wing, _) => json!({ "speed_m_s": speed }),
-        (Kind::Rotor { rotor_speed, .. }, SweepVariable::RotorSpeed) => json!({
-            "rotor_speed_rpm": rad_s_to_rpm(speed),
-            "rotor_speed_ratio": speed / rotor_speed,
-            "tip_speed_m_s": speed * case.span.tip,
-        }),
-        (Kind::Rotor { rotor_speed, .. }, _) => json!({
-            "speed_m_s": speed,
-            "rotor_speed_rpm": rad_s_to_rpm(rotor_speed),
-            "rotor_speed_ratio": 1.0,
-            "tip_speed_m_s": rotor_speed * case.span.tip + speed,
-        }),
-    }
-}
-
-/// One flutter point as DESIGN.md's JSON contract gives it.
-pub fn point_json(case: &Case, a: &FlutterAnalysis, p: &FlutterPoint) -> Value {
-    let mut o = place_json(case, a, p.speed);
-    o["frequency_rad_s"] = json!(p.frequency);
-    o["frequency_hz"] = json!(p.frequency / (2.0 * PI));
-    o["mode"] = json!(p.mode);
-    o["kind"] = json!(p.kind.name());
-    if let Some(k) = p.reduced_frequency {
-        o["reduced_frequency"] = json!(k);
-    }
-    o
-}
-
-/// One divergence point: static (ω = 0), of no tracked mode.
-pub fn divergence_json(case: &Case, a: &FlutterAnalysis, p: &DivergencePoint) -> Value {
-    let mut o = place_json(case, a, p.speed);
-    o["frequency_rad_s"] = json!(0.0);
-    o["frequency_hz"] = json!(0.0);
-    o["kind"] = json!("static");
-    o
-}
-
-/// Every tracked root at every solved sweep point, mode by mode (null
-/// where the mode has no root): the V-g / V-ω data.
-fn roots_json(a: &FlutterAnalysis) -> Value {
-    let column = |b: &Branch, f: &dyn Fn(&Root) -> Option<f64>| -> Vec<Option<f64>> {
-        b.roots
-            .iter()
-            .map(|r| r.as_ref().and_then(f).filter(|x| x.is_finite()))
-            .collect()
-    };
-    let modes: Vec<Value> = a
-        .trace
-        .branches
-        .iter()
-        .map(|b| {
-            json!({
-                "mode": b.mode,
-                "kind": b.kind.name(),
-                "speed": column(b, &|r| Some(display_speed(a.variable, r.speed))),
-                "frequency_rad_s": column(b, &|r| Some(r.frequency)),
-                "damping_g": column(b, &|r| Some(r.damping)),
-                "sigma_1_s": column(b, &|r| r.sigma),
-                "reduced_frequency": column(b, &|r| r.reduced_frequency),
-            })
-        })
-        .collect();
-    json!({ "points": a.trace.parameters.len(), "modes": modes })
-}
-
-/// The `flutter` JSON document.
-pub fn analysis_json(case: &Case, a: &FlutterAnalysis) -> Value {
-    let (name, unit) = variable_label(a.variable);
-    json!({
-        "case": case.title,
-        "method": a.method.name(),
-        "sweep": { "variable": name, "unit": unit, "from": display_speed(a.variable, a.from), "to": display_speed(a.variable, a.to) },
-        "flutter": a.flutter.iter().map(|p| point_json(case, a, p)).collect::<Vec<_>>(),
-        "divergence": a.divergence.iter().map(|p| divergence_json(case, a, p)).collect::<Vec<_>>(),
-        "roots": roots_json(a),
-        "modes": a.trace.branches.iter().map(|b| json!({"mode": b.mode, "kind": b.kind.name()})).collect::<Vec<_>>(),
-        "verdict": verdict_json(a),
-        "gaps": a.trace.gaps.iter().map(|g| json!({"mode": g.mode, "points": g.points, "first": display_speed(a.variable, g.first)})).collect::<Vec<_>>(),
-        "eigen_solves": a.trace.solves,
-        "warnings": a.warnings,
-    })
 }
 
 /// One line: where the boundary is, or why there is none in the sweep.
@@ -144,23 +54,6 @@ pub fn summary(a: &FlutterAnalysis) -> String {
             "No flutter found between {from:.2} and {to:.2} {unit}, but {failed} of {points} sweep points could not be solved (see the warnings): the sweep cannot show there is none"
         ),
         _ => format!("No flutter between {from:.2} and {to:.2} {unit}"),
-    }
-}
-
-/// The verdict as JSON: its name and, where a mode is unstable at the start, which.
-fn verdict_json(a: &FlutterAnalysis) -> Value {
-    match &a.verdict {
-        Verdict::Flutter => json!({"kind": "flutter"}),
-        Verdict::Stable => json!({"kind": "stable"}),
-        Verdict::Incomplete { failed, points } => {
-            json!({"kind": "incomplete", "failed_points": failed, "points": points})
-        }
-        Verdict::Neutral { damping_scale } => {
-            json!({"kind": "neutral", "damping_scale": damping_scale})
-        }
-        Verdict::UnstableAtStart { mode, damping } => {
-            json!({"kind": "unstable_at_start", "mode": mode, "damping": damping, "at": display_speed(a.variable, a.from)})
-        }
     }
 }
 

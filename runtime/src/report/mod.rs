@@ -1,5 +1,10 @@
-//! Reports: plots, tables and machine-readable output.
+//! Reports: the JSON documents ([`documents`]), tables, CSV and plots of
+//! each command, and safe output files.
 
+pub mod documents;
+pub mod fan;
 pub mod flutter;
+pub mod modes;
 pub mod output;
 pub mod plot;
+pub mod study;

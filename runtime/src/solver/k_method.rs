@@ -36,8 +36,11 @@ impl RootSolver for KMethod<'_> {
         let (mass, stiffness) = (&structure.mass, &structure.stiffness);
         // At fixed k, F(ω, bω/k) / ω² does not depend on ω: evaluate at ω = 1.
         let a = self.aero.force(1.0, &at);
-        let roots = pencil_roots(mass, stiffness, &a)
-            .map_err(|e| AnalysisError(format!("the k-method eigenproblem at 1/k = {reduced_velocity:.4} failed ({e})")))?;
+        let roots = pencil_roots(mass, stiffness, &a).map_err(|e| {
+            AnalysisError(format!(
+                "the k-method eigenproblem at 1/k = {reduced_velocity:.4} failed ({e})"
+            ))
+        })?;
         Ok(roots
             .into_iter()
             .map(|(omega, damping, shape)| Root {
@@ -80,4 +83,3 @@ pub(super) fn pencil_roots(
         })
         .collect())
 }
-

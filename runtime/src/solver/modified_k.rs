@@ -16,10 +16,10 @@
 //! tracking reports the gap.
 
 use super::iteration::{iterate, iterate_one, FrequencyDependent, Iteration};
+use super::k_method::pencil_roots;
 use super::{Plant, Root, RootSolver};
 use crate::aero::HarmonicAero;
 use crate::error::AnalysisError;
-use super::k_method::pencil_roots;
 use crate::operating::Operating;
 use crate::structure::Structure;
 use crate::tracking::Candidate;

@@ -1,0 +1,390 @@
+//! The JSON documents of the commands (DESIGN.md, "Command line"), as
+//! `Serialize` types: what each key holds is said once, in its type.
+
+use super::flutter::{display_speed, variable_label};
+use crate::case::{Case, Kind, SweepVariable};
+use crate::error::Error;
+use crate::fan::Fan;
+use crate::flutter::{FlutterAnalysis, Verdict};
+use crate::modes::{Mode, ModeKind};
+use crate::operating::rad_s_to_rpm;
+use crate::solver::{Branch, DivergencePoint, FlutterPoint, Root};
+use serde::Serialize;
+use std::f64::consts::PI;
+
+/// One natural mode.
+#[derive(Serialize)]
+pub struct ModeEntry {
+    pub index: usize,
+    pub frequency_rad_s: f64,
+    pub frequency_hz: f64,
+    pub kind: ModeKind,
+    /// Share of the strain energy in bending, 0..1.
+    pub flap_energy_share: f64,
+}
+
+impl From<&Mode> for ModeEntry {
+    fn from(m: &Mode) -> Self {
+        ModeEntry {
+            index: m.index,
+            frequency_rad_s: m.frequency,
+            frequency_hz: m.frequency_hz(),
+            kind: m.kind,
+            flap_energy_share: m.flap_share,
+        }
+    }
+}
+
+/// `aeroflutter modes --json`.
+#[derive(Serialize)]
+pub struct ModesDocument {
+    pub modes: Vec<ModeEntry>,
+}
+
+impl ModesDocument {
+    pub fn new(modes: &[Mode]) -> Self {
+        ModesDocument {
+            modes: modes.iter().map(ModeEntry::from).collect(),
+        }
+    }
+}
+
+/// The modes at one rotor speed of a fan diagram.
+#[derive(Serialize)]
+pub struct FanRow {
+    pub rotor_speed_rpm: f64,
+    pub modes: Vec<ModeEntry>,
+}
+
+/// `aeroflutter fan --json`.
+#[derive(Serialize)]
+pub struct FanDocument {
+    pub fan: Vec<FanRow>,
+}
+
+impl FanDocument {
+    pub fn new(fan: &Fan) -> Self {
+        FanDocument {
+            fan: fan
+                .rpm
+                .iter()
+                .zip(&fan.modes)
+                .map(|(r, m)| FanRow {
+                    rotor_speed_rpm: *r,
+                    modes: m.iter().map(ModeEntry::from).collect(),
+                })
+                .collect(),
+        }
+    }
+}
+
+/// Where a point lies: airspeed of a wing; rotor speed (its ratio to Ω0 and
+/// the tip speed) and, in forward flight, the forward speed of a rotor.
+#[derive(Serialize, Default)]
+pub struct Place {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub speed_m_s: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub rotor_speed_rpm: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub rotor_speed_ratio: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tip_speed_m_s: Option<f64>,
+}
+
+impl Place {
+    /// The place of a sweep parameter (SI).
+    pub fn of(case: &Case, variable: SweepVariable, speed: f64) -> Place {
+        match (case.kind, variable) {
+            (Kind::Wing, _) => Place {
+                speed_m_s: Some(speed),
+                ..Place::default()
+            },
+            (Kind::Rotor { rotor_speed, .. }, SweepVariable::RotorSpeed) => Place {
+                speed_m_s: None,
+                rotor_speed_rpm: Some(rad_s_to_rpm(speed)),
+                rotor_speed_ratio: Some(speed / rotor_speed),
+                tip_speed_m_s: Some(speed * case.span.tip),
+            },
+            (Kind::Rotor { rotor_speed, .. }, _) => Place {
+                speed_m_s: Some(speed),
+                rotor_speed_rpm: Some(rad_s_to_rpm(rotor_speed)),
+                rotor_speed_ratio: Some(1.0),
+                tip_speed_m_s: Some(rotor_speed * case.span.tip + speed),
+            },
+        }
+    }
+}
+
+/// A flutter point.
+#[derive(Serialize)]
+pub struct FlutterEntry {
+    #[serde(flatten)]
+    pub place: Place,
+    pub frequency_rad_s: f64,
+    pub frequency_hz: f64,
+    /// The tracked mode, from 1.
+    pub mode: usize,
+    pub kind: ModeKind,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub reduced_frequency: Option<f64>,
+}
+
+impl FlutterEntry {
+    pub fn new(case: &Case, a: &FlutterAnalysis, p: &FlutterPoint) -> Self {
+        FlutterEntry {
+            place: Place::of(case, a.variable, p.speed),
+            frequency_rad_s: p.frequency,
+            frequency_hz: p.frequency / (2.0 * PI),
+            mode: p.mode,
+            kind: p.kind,
+            reduced_frequency: p.reduced_frequency,
+        }
+    }
+}
+
+/// A static divergence point (ω = 0), of no tracked mode.
+#[derive(Serialize)]
+pub struct DivergenceEntry {
+    #[serde(flatten)]
+    pub place: Place,
+    pub frequency_rad_s: f64,
+    pub frequency_hz: f64,
+    /// Always "static".
+    pub kind: &'static str,
+}
+
+impl DivergenceEntry {
+    pub fn new(case: &Case, a: &FlutterAnalysis, p: &DivergencePoint) -> Self {
+        DivergenceEntry {
+            place: Place::of(case, a.variable, p.speed),
+            frequency_rad_s: 0.0,
+            frequency_hz: 0.0,
+            kind: "static",
+        }
+    }
+}
+
+/// The swept quantity and its range, in the case's unit.
+#[derive(Serialize)]
+pub struct SweepRange {
+    pub variable: &'static str,
+    pub unit: &'static str,
+    pub from: f64,
+    pub to: f64,
+}
+
+/// One tracked mode's roots at every solved sweep point (null where it has
+/// none): the V-g / V-ω data.
+#[derive(Serialize)]
+pub struct RootColumns {
+    pub mode: usize,
+    pub kind: ModeKind,
+    /// In the case's unit (rotor speeds in rpm).
+    pub speed: Vec<Option<f64>>,
+    pub frequency_rad_s: Vec<Option<f64>>,
+    pub damping_g: Vec<Option<f64>>,
+    pub sigma_1_s: Vec<Option<f64>>,
+    pub reduced_frequency: Vec<Option<f64>>,
+}
+
+/// Every tracked root.
+#[derive(Serialize)]
+pub struct Roots {
+    pub points: usize,
+    pub modes: Vec<RootColumns>,
+}
+
+/// A tracked mode.
+#[derive(Serialize)]
+pub struct ModeRef {
+    pub mode: usize,
+    pub kind: ModeKind,
+}
+
+/// What the analysis says of the boundary ([`Verdict`]).
+#[derive(Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum VerdictEntry {
+    Flutter,
+    UnstableAtStart { mode: usize, damping: f64, at: f64 },
+    Stable,
+    Incomplete { failed_points: usize, points: usize },
+    Neutral { damping_scale: f64 },
+}
+
+/// Where a mode has no root.
+#[derive(Serialize)]
+pub struct GapEntry {
+    pub mode: usize,
+    pub points: usize,
+    /// The first sweep point of the gap, in the case's unit.
+    pub first: f64,
+}
+
+/// `aeroflutter flutter --json`.
+#[derive(Serialize)]
+pub struct FlutterDocument<'a> {
+    pub case: &'a str,
+    pub method: &'static str,
+    pub sweep: SweepRange,
+    pub flutter: Vec<FlutterEntry>,
+    pub divergence: Vec<DivergenceEntry>,
+    pub roots: Roots,
+    pub modes: Vec<ModeRef>,
+    pub verdict: VerdictEntry,
+    pub gaps: Vec<GapEntry>,
+    pub eigen_solves: usize,
+    pub warnings: &'a [String],
+}
+
+impl<'a> FlutterDocument<'a> {
+    pub fn new(case: &'a Case, a: &'a FlutterAnalysis) -> Self {
+        let v = a.variable;
+        let (variable, unit) = variable_label(v);
+        let column = |b: &Branch, f: &dyn Fn(&Root) -> Option<f64>| -> Vec<Option<f64>> {
+            b.roots
+                .iter()
+                .map(|r| r.as_ref().and_then(f).filter(|x| x.is_finite()))
+                .collect()
+        };
+        let branches = &a.trace.branches;
+        FlutterDocument {
+            case: &case.title,
+            method: a.method.name(),
+            sweep: SweepRange {
+                variable,
+                unit,
+                from: display_speed(v, a.from),
+                to: display_speed(v, a.to),
+            },
+            flutter: a
+                .flutter
+                .iter()
+                .map(|p| FlutterEntry::new(case, a, p))
+                .collect(),
+            divergence: a
+                .divergence
+                .iter()
+                .map(|p| DivergenceEntry::new(case, a, p))
+                .collect(),
+            roots: Roots {
+                points: a.trace.parameters.len(),
+                modes: branches
+                    .iter()
+                    .map(|b| RootColumns {
+                        mode: b.mode,
+                        kind: b.kind,
+                        speed: column(b, &|r| Some(display_speed(v, r.speed))),
+                        frequency_rad_s: column(b, &|r| Some(r.frequency)),
+                        damping_g: column(b, &|r| Some(r.damping)),
+                        sigma_1_s: column(b, &|r| r.sigma),
+                        reduced_frequency: column(b, &|r| r.reduced_frequency),
+                    })
+                    .collect(),
+            },
+            modes: branches
+                .iter()
+                .map(|b| ModeRef {
+                    mode: b.mode,
+                    kind: b.kind,
+                })
+                .collect(),
+            verdict: match a.verdict {
+                Verdict::Flutter => VerdictEntry::Flutter,
+                Verdict::Stable => VerdictEntry::Stable,
+                Verdict::Incomplete { failed, points } => VerdictEntry::Incomplete {
+                    failed_points: failed,
+                    points,
+                },
+                Verdict::Neutral { damping_scale } => VerdictEntry::Neutral { damping_scale },
+                Verdict::UnstableAtStart { mode, damping } => VerdictEntry::UnstableAtStart {
+                    mode,
+                    damping,
+                    at: display_speed(v, a.from),
+                },
+            },
+            gaps: a
+                .trace
+                .gaps
+                .iter()
+                .map(|g| GapEntry {
+                    mode: g.mode,
+                    points: g.points,
+                    first: display_speed(v, g.first),
+                })
+                .collect(),
+            eigen_solves: a.trace.solves,
+            warnings: &a.warnings,
+        }
+    }
+}
+
+/// One value of a parameter study: its flutter and divergence points, or
+/// the error that stopped it.
+#[derive(Serialize)]
+pub struct StudyEntry<'a> {
+    pub value: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub error: Option<String>,
+    pub flutter: Option<Vec<FlutterEntry>>,
+    pub divergence: Option<Vec<DivergenceEntry>>,
+    pub warnings: &'a [String],
+}
+
+/// `aeroflutter sweep --json`.
+#[derive(Serialize)]
+pub struct StudyDocument<'a> {
+    pub key: &'a str,
+    pub method: &'static str,
+    pub sweep: Vec<StudyEntry<'a>>,
+}
+
+impl<'a> StudyDocument<'a> {
+    pub fn new(
+        key: &'a str,
+        method: &'static str,
+        values: &[f64],
+        runs: &'a [Result<(&'a Case, FlutterAnalysis), Error>],
+    ) -> Self {
+        let sweep = values
+            .iter()
+            .zip(runs)
+            .map(|(v, r)| match r {
+                Ok((c, a)) => StudyEntry {
+                    value: *v,
+                    error: None,
+                    flutter: Some(
+                        a.flutter
+                            .iter()
+                            .map(|p| FlutterEntry::new(c, a, p))
+                            .collect(),
+                    ),
+                    divergence: Some(
+                        a.divergence
+                            .iter()
+                            .map(|p| DivergenceEntry::new(c, a, p))
+                            .collect(),
+                    ),
+                    warnings: &a.warnings,
+                },
+                Err(e) => StudyEntry {
+                    value: *v,
+                    error: Some(e.to_string()),
+                    flutter: None,
+                    divergence: None,
+                    warnings: &[],
+                },
+            })
+            .collect();
+        StudyDocument { key, method, sweep }
+    }
+}
+
+/// Pretty JSON and a final newline.
+pub fn to_json(doc: &impl Serialize) -> String {
+    format!(
+        "{}\n",
+        serde_json::to_string_pretty(doc).unwrap_or_default()
+    )
+}
