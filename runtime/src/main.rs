@@ -213,6 +213,7 @@ enum Command {
 }
 
 fn main() -> ExitCode {
+    aeroflutter::linalg::single_threaded();
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => return clap_exit(&e),

@@ -26,13 +26,6 @@ pub struct SpeedField {
     pub u1: f64,
 }
 
-impl SpeedField {
-    /// The coefficients [u₀, u₁], as the polynomial weights of the kernels.
-    pub fn coefficients(self) -> [f64; 2] {
-        [self.u0, self.u1]
-    }
-}
-
 impl Operating {
     /// A fixed wing in a stream U∞.
     pub fn wing(airspeed: f64) -> Operating {

@@ -6,6 +6,7 @@ use aeroflutter::aero::{finite_state, peters_2d};
 use aeroflutter::case;
 use aeroflutter::linalg;
 use aeroflutter::model::Model;
+use aeroflutter::operating::Operating;
 use aeroflutter::solver::p_method::state_roots;
 use aeroflutter::tracking::{match_roots, Candidate};
 use criterion::{criterion_group, criterion_main, Criterion};
@@ -26,7 +27,7 @@ fn bench(c: &mut Criterion) {
             &structure,
             &model.integrator,
             case.air_density,
-            [speed, 0.0],
+            Operating::wing(speed).speed_field(&case.span),
             &states,
             nt,
         )

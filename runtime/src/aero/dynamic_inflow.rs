@@ -22,7 +22,7 @@ use crate::basis::Integrator;
 use crate::case::PetersHeStates;
 use crate::error::AnalysisError;
 use crate::model::Model;
-use crate::operating::Operating;
+use crate::operating::{Operating, SpeedField};
 use crate::structure::Structure;
 use faer::Mat;
 use kernels::dynamic_inflow::{self as blocks, Inputs};
@@ -33,7 +33,7 @@ use std::sync::OnceLock;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Frozen {
     /// U(x) = u₀ + u₁x, the local airspeed, m/s.
-    pub speed: [f64; 2],
+    pub speed: SpeedField,
     /// V_ref, m/s: U for a wing, ΩR for a rotor.
     pub reference_speed: f64,
     /// R, m: the radius that normalises r̄ (a wing's semi-span).
@@ -151,8 +151,8 @@ fn segment_inputs<'a>(
             rho,
             b: s.section.half_chord(),
             a: s.section.elastic_axis,
-            u0: at.speed[0],
-            u1: at.speed[1],
+            u0: at.speed.u0,
+            u1: at.speed.u1,
             vref: at.reference_speed,
             t,
             f,
@@ -248,7 +248,7 @@ impl StateSpaceAero for InflowTheory<'_> {
             (at.rotor_speed * span.tip, &on_rotor)
         };
         let frozen = Frozen {
-            speed: at.speed_field(span).coefficients(),
+            speed: at.speed_field(span),
             reference_speed,
             radius: span.tip,
             azimuth: at.azimuth,

@@ -26,7 +26,7 @@ use super::{StateSpace, StateSpaceAero};
 use crate::basis::{Basis, BlockFn, Integrator};
 use crate::error::AnalysisError;
 use crate::model::Model;
-use crate::operating::Operating;
+use crate::operating::{Operating, SpeedField};
 use crate::structure::Structure;
 use faer::Mat;
 use kernels::lifting_line::{self as blocks, Inputs};
@@ -71,7 +71,7 @@ pub fn quasi_steady(
     structure: &Structure,
     integrator: &Integrator,
     rho: f64,
-    speed: [f64; 2],
+    speed: SpeedField,
     cla: f64,
     loads: LoadModel,
 ) -> (Mat<f64>, Mat<f64>, Mat<f64>) {
@@ -115,7 +115,7 @@ pub fn quasi_steady(
 fn section_inputs(
     integrator: &Integrator,
     rho: f64,
-    speed: [f64; 2],
+    speed: SpeedField,
     cla: f64,
     kappa: f64,
 ) -> Vec<Inputs> {
@@ -128,8 +128,8 @@ fn section_inputs(
             b: s.section.half_chord(),
             a: s.section.elastic_axis,
             cla,
-            u0: speed[0],
-            u1: speed[1],
+            u0: speed.u0,
+            u1: speed.u1,
             kappa,
         })
         .collect()
@@ -143,7 +143,7 @@ pub fn state_space(
     structure: &Structure,
     integrator: &Integrator,
     rho: f64,
-    speed: [f64; 2],
+    speed: SpeedField,
     states: &SectionStates,
     lag_terms: usize,
 ) -> StateSpace {
@@ -228,7 +228,7 @@ impl StateSpaceAero for FiniteStateTheory<'_> {
             structure,
             &m.integrator,
             m.case.air_density,
-            at.speed_field(&m.case.span).coefficients(),
+            at.speed_field(&m.case.span),
             &self.states,
             m.basis.nt,
         ))
