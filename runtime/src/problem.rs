@@ -19,9 +19,9 @@ use crate::model::Model;
 use crate::modes::natural_modes;
 use crate::operating::{rad_s_to_rpm, Operating};
 use crate::solver::k_method::KMethod;
-use crate::solver::modified_k::ModifiedK;
+use crate::solver::modified_k::modified_k;
 use crate::solver::p_method::PMethod;
-use crate::solver::pk_method::PkMethod;
+use crate::solver::pk_method::pk_method;
 use crate::solver::{Plant, Root, RootSolver, StartModes};
 use crate::structure::Structure;
 use faer::Mat;
@@ -195,14 +195,10 @@ impl<'a> FlutterProblem<'a> {
                 aero: aero.as_ref(),
                 reference_half_chord: self.reference_half_chord,
             }),
-            (SolverKind::ModifiedK, Theory::Harmonic(aero)) => Box::new(ModifiedK {
-                plant: self,
-                aero: aero.as_ref(),
-            }),
-            (SolverKind::Pk, Theory::Harmonic(aero)) => Box::new(PkMethod {
-                plant: self,
-                aero: aero.as_ref(),
-            }),
+            (SolverKind::ModifiedK, Theory::Harmonic(aero)) => {
+                Box::new(modified_k(self, aero.as_ref()))
+            }
+            (SolverKind::Pk, Theory::Harmonic(aero)) => Box::new(pk_method(self, aero.as_ref())),
             (SolverKind::P, Theory::StateSpace(aero)) => Box::new(PMethod {
                 plant: self,
                 aero: aero.as_ref(),

@@ -13,9 +13,99 @@
 //! give distinct roots. The tracker then assigns the roots to the modes
 //! jointly.
 
-use super::{Root, StartModes};
+use super::{Plant, Root, RootSolver, StartModes};
+use crate::aero::HarmonicAero;
 use crate::error::AnalysisError;
+use crate::operating::Operating;
+use crate::structure::Structure;
 use crate::tracking::Candidate;
+
+/// A harmonic theory at one sweep point: the structure there and the
+/// operating point the aerodynamics are evaluated at.
+pub struct HarmonicPoint<'a> {
+    pub structure: &'a Structure,
+    pub aero: &'a dyn HarmonicAero,
+    pub at: Operating,
+}
+
+/// All roots at a point with the aerodynamics evaluated at ω: the
+/// eigenproblem of one frequency-iterated method.
+pub type FrozenRoots = fn(&HarmonicPoint, f64, f64) -> Result<Vec<Root>, AnalysisError>;
+
+/// A frequency-iterated solver over a plant. The p-k and modified k methods
+/// differ only in their eigenproblem at frozen ω and their settings.
+pub struct Iterated<'a> {
+    pub plant: &'a dyn Plant,
+    pub aero: &'a dyn HarmonicAero,
+    pub roots_at: FrozenRoots,
+    pub settings: Iteration,
+}
+
+/// A point's eigenproblem as a function of ω.
+struct AtPoint<'p, 'a> {
+    point: &'p HarmonicPoint<'a>,
+    roots_at: FrozenRoots,
+}
+
+impl FrequencyDependent for AtPoint<'_, '_> {
+    fn roots_at(&self, parameter: f64, omega: f64) -> Result<Vec<Root>, AnalysisError> {
+        (self.roots_at)(self.point, parameter, omega)
+    }
+}
+
+impl Iterated<'_> {
+    /// `f` applied to the problem at a sweep point; the roots it returns
+    /// placed on the sweep.
+    fn at<T>(
+        &self,
+        parameter: f64,
+        f: impl FnOnce(&AtPoint) -> Result<T, AnalysisError>,
+        roots: impl FnOnce(&mut T) -> &mut [Root],
+    ) -> Result<T, AnalysisError> {
+        let at = self.plant.operating(parameter);
+        let structure = self.plant.structure(&at);
+        let point = HarmonicPoint {
+            structure: &structure,
+            aero: self.aero,
+            at,
+        };
+        let mut out = f(&AtPoint {
+            point: &point,
+            roots_at: self.roots_at,
+        })?;
+        self.plant.place(&at, roots(&mut out));
+        Ok(out)
+    }
+}
+
+impl RootSolver for Iterated<'_> {
+    fn needs_hint(&self) -> bool {
+        true
+    }
+
+    /// Each mode's root with the aerodynamics at its own frequency; a mode
+    /// whose root is lost (an overdamped pair has no frequency to iterate
+    /// on) or does not settle is left out, and tracking reports the gap.
+    fn roots(
+        &self,
+        parameter: f64,
+        hint: Option<&[Option<Root>]>,
+    ) -> Result<Vec<Root>, AnalysisError> {
+        self.at(
+            parameter,
+            |p| iterate(p, parameter, self.plant.start(), hint, self.settings),
+            |r| r.as_mut_slice(),
+        )
+    }
+
+    fn root_of(&self, parameter: f64, target: &Candidate) -> Result<Option<Root>, AnalysisError> {
+        self.at(
+            parameter,
+            |p| iterate_one(p, parameter, target, self.settings),
+            |r| r.as_mut_slice(),
+        )
+    }
+}
 
 /// An eigenproblem whose aerodynamics depend on the frequency ω at which
 /// they are evaluated.

@@ -15,14 +15,11 @@
 //! A mode whose iteration does not settle is left out of that point, and
 //! tracking reports the gap.
 
-use super::iteration::{iterate, iterate_one, FrequencyDependent, Iteration};
+use super::iteration::{HarmonicPoint, Iterated, Iteration};
 use super::k_method::pencil_roots;
-use super::{Plant, Root, RootSolver};
+use super::{Plant, Root};
 use crate::aero::HarmonicAero;
 use crate::error::AnalysisError;
-use crate::operating::Operating;
-use crate::structure::Structure;
-use crate::tracking::Candidate;
 use faer::Mat;
 
 /// Convergence of each mode's frequency: relative change 1e-8, 40 solves.
@@ -31,88 +28,37 @@ const SETTINGS: Iteration = Iteration {
     max_iterations: 40,
 };
 
-pub struct ModifiedK<'a> {
-    pub plant: &'a dyn Plant,
-    /// F(ω) with −ω²Mq + Kq = Fq.
-    pub aero: &'a dyn HarmonicAero,
-}
-
-/// The modified-k problem at one sweep point.
-struct Point<'a> {
-    structure: &'a Structure,
-    aero: &'a dyn HarmonicAero,
-    at: Operating,
-}
-
-impl FrequencyDependent for Point<'_> {
-    /// All roots of eq. 4-24 with the aerodynamics evaluated at ω.
-    fn roots_at(&self, parameter: f64, omega: f64) -> Result<Vec<Root>, AnalysisError> {
-        let (mass, stiffness) = (&self.structure.mass, &self.structure.stiffness);
-        let w2 = omega * omega;
-        let f = self.aero.force(omega, &self.at);
-        let a = Mat::from_fn(f.nrows(), f.ncols(), |i, j| f[(i, j)] / w2);
-        let roots = pencil_roots(mass, stiffness, &a).map_err(|e| {
-            AnalysisError(format!(
-                "the modified-k eigenproblem at {parameter:.4} failed ({e})"
-            ))
-        })?;
-        Ok(roots
-            .into_iter()
-            .map(|(frequency, damping, shape)| Root {
-                speed: parameter,
-                frequency,
-                damping,
-                sigma: None,
-                reduced_frequency: None,
-                shape,
-            })
-            .collect())
+/// The modified k method over a plant and a harmonic theory F(ω) with
+/// −ω²Mq + Kq = Fq.
+pub fn modified_k<'a>(plant: &'a dyn Plant, aero: &'a dyn HarmonicAero) -> Iterated<'a> {
+    Iterated {
+        plant,
+        aero,
+        roots_at,
+        settings: SETTINGS,
     }
 }
 
-impl ModifiedK<'_> {
-    /// `f` applied to the problem at a sweep point; the roots it returns
-    /// placed on the sweep.
-    fn at<T>(
-        &self,
-        parameter: f64,
-        f: impl FnOnce(&Point) -> Result<T, AnalysisError>,
-        roots: impl FnOnce(&mut T) -> &mut [Root],
-    ) -> Result<T, AnalysisError> {
-        let at = self.plant.operating(parameter);
-        let structure = self.plant.structure(&at);
-        let mut out = f(&Point {
-            structure: &structure,
-            aero: self.aero,
-            at,
-        })?;
-        self.plant.place(&at, roots(&mut out));
-        Ok(out)
-    }
-}
-
-impl RootSolver for ModifiedK<'_> {
-    fn needs_hint(&self) -> bool {
-        true
-    }
-
-    fn roots(
-        &self,
-        parameter: f64,
-        hint: Option<&[Option<Root>]>,
-    ) -> Result<Vec<Root>, AnalysisError> {
-        self.at(
-            parameter,
-            |p| iterate(p, parameter, self.plant.start(), hint, SETTINGS),
-            |r| r.as_mut_slice(),
-        )
-    }
-
-    fn root_of(&self, parameter: f64, target: &Candidate) -> Result<Option<Root>, AnalysisError> {
-        self.at(
-            parameter,
-            |p| iterate_one(p, parameter, target, SETTINGS),
-            |r| r.as_mut_slice(),
-        )
-    }
+/// All roots of eq. 4-24 with the aerodynamics evaluated at ω.
+fn roots_at(p: &HarmonicPoint, parameter: f64, omega: f64) -> Result<Vec<Root>, AnalysisError> {
+    let (mass, stiffness) = (&p.structure.mass, &p.structure.stiffness);
+    let w2 = omega * omega;
+    let f = p.aero.force(omega, &p.at);
+    let a = Mat::from_fn(f.nrows(), f.ncols(), |i, j| f[(i, j)] / w2);
+    let roots = pencil_roots(mass, stiffness, &a).map_err(|e| {
+        AnalysisError(format!(
+            "the modified-k eigenproblem at {parameter:.4} failed ({e})"
+        ))
+    })?;
+    Ok(roots
+        .into_iter()
+        .map(|(frequency, damping, shape)| Root {
+            speed: parameter,
+            frequency,
+            damping,
+            sigma: None,
+            reduced_frequency: None,
+            shape,
+        })
+        .collect())
 }
