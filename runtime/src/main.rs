@@ -323,43 +323,9 @@ fn usage(file: &Path, option: &str, message: impl Into<String>) -> Error {
     Error::Input(InputError::new(file, Some(option), None, message))
 }
 
-/// Checks the output files before the analysis: each can be written, none is
-/// the case file, and no two options name the same file.
+/// Checks the output files before the analysis ([`output::check_all`]).
 fn check_outputs(case: &Path, outputs: &[(&str, Option<&Path>)]) -> Result<(), Error> {
-    let case_file = std::fs::canonicalize(case).ok();
-    let mut seen: Vec<(&str, PathBuf)> = Vec::new();
-    for &(option, path) in outputs {
-        let Some(path) = path else { continue };
-        let file = output::check(path).map_err(|m| {
-            usage(
-                case,
-                option,
-                format!("cannot write {}: {m}", path.display()),
-            )
-        })?;
-        if case_file.as_ref() == Some(&file) {
-            return Err(usage(
-                case,
-                option,
-                format!(
-                    "{} is the case file itself; writing it would destroy the case",
-                    path.display()
-                ),
-            ));
-        }
-        if let Some((other, _)) = seen.iter().find(|(_, f)| *f == file) {
-            return Err(usage(
-                case,
-                option,
-                format!(
-                    "names the same file as {other} ({}); give each output its own file",
-                    path.display()
-                ),
-            ));
-        }
-        seen.push((option, file));
-    }
-    Ok(())
+    output::check_all(case, outputs).map_err(|(option, m)| usage(case, option, m))
 }
 
 /// Writes one output file, whole or not at all.

@@ -4,6 +4,36 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
+/// Checks the output files of one command (option, path) before it runs:
+/// each can be written, none is the case file, and no two name the same
+/// file. An error names the option.
+pub fn check_all<'a>(
+    case: &Path,
+    outputs: &[(&'a str, Option<&Path>)],
+) -> Result<(), (&'a str, String)> {
+    let case_file = std::fs::canonicalize(case).ok();
+    let mut seen: Vec<(&str, PathBuf)> = Vec::new();
+    for &(option, path) in outputs {
+        let Some(path) = path else { continue };
+        let shown = path.display();
+        let file = check(path).map_err(|m| (option, format!("cannot write {shown}: {m}")))?;
+        if case_file.as_ref() == Some(&file) {
+            return Err((
+                option,
+                format!("{shown} is the case file itself; writing it would destroy the case"),
+            ));
+        }
+        if let Some((other, _)) = seen.iter().find(|(_, f)| *f == file) {
+            return Err((
+                option,
+                format!("names the same file as {other} ({shown}); give each output its own file"),
+            ));
+        }
+        seen.push((option, file));
+    }
+    Ok(())
+}
+
 /// Checks that `path` can be written: its directory exists and takes new
 /// files, and it is not a directory or a read-only file. Returns the file it
 /// names (links followed), to compare outputs with each other and with the
