@@ -421,18 +421,6 @@ pub fn kernels_source() -> String {
         quote! { static #name: [&Kernel; #n] = [#(#kernels),*]; }
     });
 
-    let arms = tables.iter().map(|t| {
-        let name = kernel_name(&t.spec);
-        let fa = ident(t.spec.a.family.ident());
-        let fb = ident(t.spec.b.family.ident());
-        let (da, db, k) = (
-            t.spec.a.derivative,
-            t.spec.b.derivative,
-            t.spec.weight_power,
-        );
-        quote! { (Family::#fa, #da, Family::#fb, #db, #k) => Some(&#name), }
-    });
-
     let families = Family::ALL.iter().map(|f| ident(f.ident()));
     let family_docs = Family::ALL.iter().map(|f| format!("{f:?}"));
     let sets = basis_sets();
@@ -478,15 +466,6 @@ pub fn kernels_source() -> String {
             /// The set of these families, if one was generated.
             pub fn of(flap: Family, torsion: Family, lag: Family) -> Option<BasisSet> {
                 BasisSet::ALL.into_iter().find(|s| s.families() == (flap, torsion, lag))
-            }
-        }
-
-        /// The kernel ∫ xᵏ A⁽ᵃ⁾ B⁽ᵇ⁾ dx, if it was generated (a look-up for
-        /// tests and generic integrals; assembly uses the typed blocks).
-        pub fn kernel(a: Family, da: usize, b: Family, db: usize, k: usize) -> Option<&'static Kernel> {
-            match (a, da, b, db, k) {
-                #(#arms)*
-                _ => None,
             }
         }
 

@@ -2,7 +2,7 @@
 //! the generated matrix blocks.
 
 use crate::case::{BasisKind, Case, ExpansionMethod, FlapRoot, Kind};
-use crate::section::{Segment, Span};
+use crate::section::Span;
 use faer::Mat;
 use kernels::{BasisSet, Family, Layout, SegmentMoments, Sink};
 
@@ -61,33 +61,6 @@ impl Basis {
         }
     }
 
-    /// The bending functions W (all nw of them), differentiated `derivative` times.
-    pub fn flap_factor(&self, derivative: usize) -> Factor {
-        Factor {
-            family: self.flap,
-            count: self.nw,
-            derivative,
-        }
-    }
-
-    /// The torsion functions Θ (all nt of them), differentiated `derivative` times.
-    pub fn torsion_factor(&self, derivative: usize) -> Factor {
-        Factor {
-            family: self.torsion,
-            count: self.nt,
-            derivative,
-        }
-    }
-
-    /// The first `count` lag-state functions β (eqs. 3-43, 4-34).
-    pub fn lag_factor(&self, count: usize) -> Factor {
-        Factor {
-            family: self.lag,
-            count,
-            derivative: 0,
-        }
-    }
-
     /// The generated basis set of these families. Every case's basis is one
     /// of them ([`Basis::for_case`]); a hand-made `Basis` with another
     /// combination of families is a programming error.
@@ -104,24 +77,6 @@ impl Basis {
     pub fn size(&self) -> usize {
         self.nw + self.nt
     }
-}
-
-/// One factor of an integrand: a family, its first `count` functions and a
-/// derivative order with respect to x.
-#[derive(Clone, Copy, Debug)]
-pub struct Factor {
-    pub family: Family,
-    pub count: usize,
-    pub derivative: usize,
-}
-
-impl Factor {
-    /// The constant 1, for load vectors and scalar integrals.
-    pub const ONE: Factor = Factor {
-        family: Family::One,
-        count: 1,
-        derivative: 0,
-    };
 }
 
 /// Segment integrals of a span from the generated kernels.
@@ -171,52 +126,6 @@ impl<'a> Integrator<'a> {
             col0: at.1,
         };
         block(basis.set(), &layout, &self.moments, inputs, &mut sink);
-    }
-
-    /// Adds Σ_segments ∫ w(x) A⁽ᵃ⁾(r) B⁽ᵇ⁾(r)ᵀ dr into `out` at (row0, col0),
-    /// derivatives taken with respect to r. `weight` gives, per segment, the
-    /// coefficients of w as a polynomial in x (lowest power first). Kernels
-    /// are generated for one order of each pair; the other is its transpose.
-    /// A generic integral for tests: the assembly uses the typed blocks
-    /// ([`Integrator::block`]), which cannot miss a kernel.
-    pub fn add(
-        &self,
-        out: &mut Mat<f64>,
-        row0: usize,
-        col0: usize,
-        a: Factor,
-        b: Factor,
-        weight: impl Fn(&Segment) -> Vec<f64>,
-    ) {
-        let l = self.span.length();
-        // dr = L dx and d/dr = (1/L) d/dx.
-        let scale = l.powi(1 - a.derivative as i32 - b.derivative as i32);
-        let transposed =
-            kernels::kernel(a.family, a.derivative, b.family, b.derivative, 0).is_none();
-        let (p, q) = if transposed { (b, a) } else { (a, b) };
-        let mut block = vec![0.0; p.count * q.count];
-        for (seg, mom) in self.span.segments.iter().zip(&self.moments) {
-            for (k, c) in weight(seg).iter().enumerate() {
-                if *c == 0.0 {
-                    continue;
-                }
-                // Every kernel the runtime asks for is listed in the generator's
-                // `integrands`; a missing one is a bug of this crate, not of the input.
-                let kernel = kernels::kernel(p.family, p.derivative, q.family, q.derivative, k)
-                    .unwrap_or_else(|| panic!("kernel {p:?} × {q:?} × x^{k} was not generated"));
-                kernel.accumulate(mom, c * scale, p.count, q.count, &mut block, q.count);
-            }
-        }
-        for i in 0..a.count {
-            for j in 0..b.count {
-                let v = if transposed {
-                    block[j * q.count + i]
-                } else {
-                    block[i * q.count + j]
-                };
-                out[(row0 + i, col0 + j)] += v;
-            }
-        }
     }
 }
 

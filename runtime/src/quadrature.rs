@@ -71,28 +71,23 @@ impl SpanQuadrature {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::basis::{Factor, Integrator};
+    use crate::basis::Integrator;
     use crate::case;
-    use faer::Mat;
+    use crate::structure::Structure;
     use std::path::Path;
 
     /// ∫ W Wᵀ dr and ∫ Θ Θᵀ dr by quadrature with the generated evaluators
-    /// equal the exact generated kernels (the integrand is a polynomial).
+    /// equal the exact generated blocks M_WW, M_ΘΘ of a section with unit
+    /// mass and inertia (the integrand is a polynomial).
     #[test]
     fn quadrature_reproduces_the_exact_kernels() {
-        let text = "title = \"t\"\n[structure]\nkind = \"rotor\"\nlength = 5.0\nroot = 0.5\nflap = \"clamped\"\nblades = 2\nrotor_speed_rpm = 200.0\n[structure.section]\nmass_per_length = 10.0\nchord = 0.4\ncg_offset = 0.01\npolar_inertia = 0.2\nei = 1e5\ngj = 1e4\nelastic_axis = -0.5\n[expansion]\nbasis = \"legendre\"\nbending_terms = 10\ntorsion_terms = 10\n";
+        let text = "title = \"t\"\n[structure]\nkind = \"rotor\"\nlength = 5.0\nroot = 0.5\nflap = \"clamped\"\nblades = 2\nrotor_speed_rpm = 200.0\n[structure.section]\nmass_per_length = 1.0\nchord = 0.4\ncg_offset = 0.0\npolar_inertia = 1.0\nei = 1e5\ngj = 1e4\nelastic_axis = -0.5\n[expansion]\nbasis = \"legendre\"\nbending_terms = 10\ntorsion_terms = 10\n";
         let c = case::parse(Path::new("t.toml"), text, &[]).expect("valid case");
         let basis = Basis::for_case(&c);
         let q = SpanQuadrature::new(&c.span, &basis, DEFAULT_NODES);
-        let integrator = Integrator::new(&c.span);
-        for (family, count, pick) in [(basis.flap, basis.nw, 0), (basis.torsion, basis.nt, 1)] {
-            let f = Factor {
-                family,
-                count,
-                derivative: 0,
-            };
-            let mut exact = Mat::<f64>::zeros(count, count);
-            integrator.add(&mut exact, 0, 0, f, f, |_| vec![1.0]);
+        let mass = Structure::assemble(&Integrator::new(&c.span), basis, 0.0).mass;
+        let nw = basis.nw;
+        for (count, offset, pick) in [(basis.nw, 0, 0), (basis.nt, nw, 1)] {
             for i in 0..count {
                 for j in 0..count {
                     let v = |n: &Node| {
@@ -103,10 +98,11 @@ mod tests {
                         }
                     };
                     let quad: f64 = q.nodes.iter().map(|n| n.weight * v(n)).sum();
+                    let exact = mass[(offset + i, offset + j)];
+                    let scale = mass[(offset + i, offset + i)].abs().max(1e-300);
                     assert!(
-                        (quad - exact[(i, j)]).abs() <= 1e-12 * exact[(i, i)].abs().max(1e-300),
-                        "{family:?} ({i}, {j}): {quad} vs {}",
-                        exact[(i, j)]
+                        (quad - exact).abs() <= 1e-12 * scale,
+                        "block {pick} ({i}, {j}): {quad} vs {exact}"
                     );
                 }
             }

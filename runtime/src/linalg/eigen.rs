@@ -20,6 +20,11 @@ fn finish_eigen(
     }
     let by = b * y.as_ref();
     let b_norm = norm2((0..n).flat_map(|j| (0..n).map(move |i| b[(i, j)].modulus())));
+    // A norm that overflows (entries near f64::MAX) makes the residual test
+    // vacuous: no result rather than an unchecked one.
+    if !b_norm.is_finite() {
+        return Err(LinalgError::NonFinite);
+    }
     let mut x = Mat::<c64>::zeros(n, n);
     for j in 0..n {
         let lambda = values[j];
@@ -29,6 +34,9 @@ fn finish_eigen(
             return Err(LinalgError::NoConvergence);
         }
         normalize_column(y.as_ref(), j, scale, &mut x)?;
+    }
+    if !all_finite(x.as_ref()) {
+        return Err(LinalgError::NonFinite);
     }
     Ok(Eigen { values, vectors: x })
 }

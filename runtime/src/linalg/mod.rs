@@ -262,6 +262,10 @@ mod tests {
             if let Ok(e) = eig_complex(z.as_ref()) {
                 proptest::prop_assert!(all_finite(e.vectors.as_ref()));
             }
+            let zb = Mat::<c64>::from_fn(n, n, |i, j| c(b[(i, j)], a[(j, i)]));
+            if let Ok(e) = generalized_eig_complex(z.as_ref(), zb.as_ref()) {
+                proptest::prop_assert!(all_finite(e.vectors.as_ref()) && e.values.len() == n);
+            }
             if let Ok(x) = solve_real(a.as_ref(), b.as_ref()) {
                 proptest::prop_assert!(all_finite(x.as_ref()));
             }
