@@ -47,6 +47,8 @@
 //! from N ≈ 34. [`peters_2d`] therefore refuses `N >`
 //! [`PETERS_2D_MAX_STATES`] = 15; use N = 6–10 (even) in practice.
 
+use crate::linalg;
+use faer::Mat;
 use num_complex::Complex64;
 
 #[allow(non_camel_case_types)]
@@ -134,46 +136,12 @@ fn build(n: usize) -> Peters2d {
     Peters2d { a, b, c }
 }
 
-/// Solves the complex system `M x = rhs` in place by Gaussian elimination
-/// with partial pivoting. Returns `None` if `M` is (numerically) singular.
-fn solve_complex(mut m: Vec<Vec<c64>>, mut rhs: Vec<c64>) -> Option<Vec<c64>> {
-    let n = rhs.len();
-    for col in 0..n {
-        let pivot = (col..n).max_by(|&p, &q| m[p][col].norm().total_cmp(&m[q][col].norm()))?;
-        if m[pivot][col].norm() == 0.0 || !m[pivot][col].norm().is_finite() {
-            return None;
-        }
-        m.swap(col, pivot);
-        rhs.swap(col, pivot);
-        let (upper, lower) = m.split_at_mut(col + 1);
-        let prow = &upper[col];
-        for (r, row) in lower.iter_mut().enumerate() {
-            let f = row[col] / prow[col];
-            if f == c64::new(0.0, 0.0) {
-                continue;
-            }
-            for (x, &p) in row[col..].iter_mut().zip(&prow[col..]) {
-                *x -= f * p;
-            }
-            let pr = rhs[col];
-            rhs[col + 1 + r] -= f * pr;
-        }
-    }
-    let mut x = vec![c64::new(0.0, 0.0); n];
-    for row in (0..n).rev() {
-        let s: c64 = (row + 1..n).map(|j| m[row][j] * x[j]).sum();
-        x[row] = (rhs[row] - s) / m[row][row];
-    }
-    Some(x)
-}
-
 /// The lift deficiency `C_N(k)` implied by the model for harmonic motion at
 /// reduced frequency `k = bω/U`.
 ///
 /// In reduced time `s = Ut/b` the inflow equations become
 /// `(I + ik A) λ̂ = ik c ŵ`, so `λ̂0/ŵ = ½ ik bᵀ (I + ik A)⁻¹ c` and
-/// `C_N(k) = 1 − ½ ik bᵀ (I + ik A)⁻¹ c` (solved by Gaussian elimination with
-/// partial pivoting). `C_N(0) = 1`, `C_N(−k) = conj C_N(k)`.
+/// `C_N(k) = 1 − ½ ik bᵀ (I + ik A)⁻¹ c` (solved by [`linalg::solve_complex`]). `C_N(0) = 1`, `C_N(−k) = conj C_N(k)`.
 /// Returns NaN + i NaN for non-finite `k`, a model whose dimensions are
 /// inconsistent, or a singular system.
 pub fn effective_lift_deficiency(model: &Peters2d, k: f64) -> c64 {
@@ -193,24 +161,21 @@ pub fn effective_lift_deficiency(model: &Peters2d, k: f64) -> c64 {
     } else {
         (c64::new(1.0 / k, 0.0), c64::i(), c64::i())
     };
-    let m: Vec<Vec<c64>> = model
-        .a
-        .iter()
-        .enumerate()
-        .map(|(r, row)| {
-            row.iter()
+    let m = Mat::<c64>::from_fn(n, n, |r, col| {
+        off * model.a[r][col] + if r == col { diag } else { c64::new(0.0, 0.0) }
+    });
+    let rhs = Mat::<c64>::from_fn(n, 1, |r, _| c64::new(model.c[r], 0.0));
+    match linalg::solve_complex(m.as_ref(), rhs.as_ref()) {
+        Ok(x) => {
+            let btx: c64 = model
+                .b
+                .iter()
                 .enumerate()
-                .map(|(col, &aij)| off * aij + if r == col { diag } else { c64::new(0.0, 0.0) })
-                .collect()
-        })
-        .collect();
-    let rhs: Vec<c64> = model.c.iter().map(|&cn| c64::new(cn, 0.0)).collect();
-    match solve_complex(m, rhs) {
-        Some(x) => {
-            let btx: c64 = model.b.iter().zip(&x).map(|(&bn, &xn)| bn * xn).sum();
+                .map(|(r, &bn)| bn * x[(r, 0)])
+                .sum();
             c64::new(1.0, 0.0) - 0.5 * scale * btx
         }
-        None => nan,
+        Err(_) => nan,
     }
 }
 
