@@ -15,6 +15,7 @@ pub mod error;
 pub mod fan;
 pub mod flutter;
 pub mod linalg;
+pub mod modal;
 pub mod model;
 pub mod modes;
 pub mod operating;

@@ -15,6 +15,7 @@ use crate::aero::strip::StripTheory;
 use crate::aero::{peters_2d, wagner, Theory};
 use crate::case::{FlutterSettings, Kind, Method, SweepVariable, TheorySettings};
 use crate::error::{AnalysisError, Error, InputError};
+use crate::modal::ModalBasis;
 use crate::model::Model;
 use crate::modes::natural_modes;
 use crate::operating::{rad_s_to_rpm, Operating};
@@ -24,7 +25,7 @@ use crate::solver::p_method::PMethod;
 use crate::solver::pk_method::pk_method;
 use crate::solver::{Plant, Root, RootSolver, StartModes};
 use crate::structure::Structure;
-use faer::Mat;
+use faer::{c64, Mat};
 use std::borrow::Cow;
 
 /// Number of structural modes tracked.
@@ -84,6 +85,8 @@ pub struct FlutterProblem<'a> {
     pub reference_half_chord: f64,
     /// The structure where Ω is the same at every sweep point.
     fixed: Option<Structure>,
+    /// The modal basis of `expansion.modes`.
+    modal: Option<ModalBasis>,
 }
 
 /// The one factory: a method's theory and solver for a structure.
@@ -135,7 +138,8 @@ fn method<'a>(
 }
 
 impl<'a> FlutterProblem<'a> {
-    /// The problem of a model with validated settings.
+    /// The problem of a model with validated settings; with
+    /// `expansion.modes`, on the modal coordinates of [`ModalBasis`].
     pub fn new(model: &'a Model<'a>, settings: FlutterSettings) -> Result<Self, Error> {
         let (theory, solver) = method(model, &settings)?;
         let schedule = Schedule {
@@ -143,22 +147,43 @@ impl<'a> FlutterProblem<'a> {
             nominal_rotor_speed: model.nominal_rotor_speed(),
             forward_speed: settings.forward_speed,
         };
-        let fixed = (schedule.variable != SweepVariable::RotorSpeed)
-            .then(|| model.structure(schedule.at(settings.from).rotor_speed));
-        let mut problem = FlutterProblem {
+        let first = model.structure(schedule.at(settings.from).rotor_speed);
+        let modes = natural_modes(&first)?;
+        let mut start = StartModes::from_modes(&modes, TRACKED_MODES);
+        let modal = model
+            .case
+            .expansion
+            .modes
+            .map(|n| ModalBasis::new(&modes, n));
+        if let Some(basis) = &modal {
+            // The start shapes in modal coordinates η = ΦᵀMq.
+            for (shape, m) in start.shapes.iter_mut().zip(&modes) {
+                *shape = basis
+                    .coordinates(&first, &m.shape)
+                    .into_iter()
+                    .map(|x| c64::new(x, 0.0))
+                    .collect();
+            }
+        }
+        let fixed = (schedule.variable != SweepVariable::RotorSpeed).then_some(first);
+        let (theory, fixed) = match &modal {
+            None => (theory, fixed),
+            Some(basis) => {
+                let projected = fixed.as_ref().map(|f| basis.structure(f));
+                (basis.theory(theory, model, fixed), projected)
+            }
+        };
+        Ok(FlutterProblem {
             model,
             settings,
             theory,
             solver,
             schedule,
-            start: StartModes::from_modes(&[], 0),
+            start,
             reference_half_chord: reference_half_chord(model),
             fixed,
-        };
-        let first = problem.schedule.at(problem.settings.from);
-        problem.start =
-            StartModes::from_modes(&natural_modes(&problem.structure(&first))?, TRACKED_MODES);
-        Ok(problem)
+            modal,
+        })
     }
 
     /// The sweep parameters: reduced velocities 1/k for the k method,
@@ -245,9 +270,12 @@ impl Plant for FlutterProblem<'_> {
     }
 
     fn structure(&self, at: &Operating) -> Cow<'_, Structure> {
-        match &self.fixed {
-            Some(s) => Cow::Borrowed(s),
-            None => Cow::Owned(self.model.structure(at.rotor_speed)),
+        match (&self.fixed, &self.modal) {
+            (Some(s), _) => Cow::Borrowed(s),
+            (None, None) => Cow::Owned(self.model.structure(at.rotor_speed)),
+            (None, Some(basis)) => {
+                Cow::Owned(basis.structure(&self.model.structure(at.rotor_speed)))
+            }
         }
     }
 

@@ -188,3 +188,34 @@ fn peters_he_by_harmonics_and_order() {
         "{u} vs {u_total}"
     );
 }
+
+/// Modal reduction (`expansion.modes`, NASTRAN's modal flutter): with all
+/// 16 modes of the 8 + 8 model the projection is a change of coordinates
+/// and the flutter point is the full model's (1e-9); with 6 modes it moves
+/// by 2e-6 (146.7939 against 146.7942 m/s), with 4 by 1.4e-4: the higher
+/// modes barely take part in the Goland wing's bending–torsion flutter.
+#[test]
+fn modal_reduction_converges_to_the_full_model() {
+    for method in [Method::TheodorsenK, Method::TheodorsenPk, Method::WagnerP] {
+        let (full, w_full, _) = first_flutter(&COARSE, method, None);
+        let (all, w_all, _) =
+            first_flutter(&["sweep.points=41", "expansion.modes=16"], method, None);
+        assert!(
+            rel(all, full).abs() < 1e-9 && rel(w_all, w_full).abs() < 1e-9,
+            "{}: {all} vs {full}",
+            method.name()
+        );
+        let (six, _, _) = first_flutter(&["sweep.points=41", "expansion.modes=6"], method, None);
+        assert!(
+            rel(six, full).abs() < 1e-5,
+            "{}: {six} vs {full}",
+            method.name()
+        );
+        let (four, _, _) = first_flutter(&["sweep.points=41", "expansion.modes=4"], method, None);
+        assert!(
+            rel(four, full).abs() < 1e-3,
+            "{}: {four} vs {full}",
+            method.name()
+        );
+    }
+}

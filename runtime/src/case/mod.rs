@@ -76,6 +76,9 @@ pub struct Expansion {
     pub basis: BasisKind,
     pub bending_terms: usize,
     pub torsion_terms: usize,
+    /// `expansion.modes`: flutter analyses project the structure and the
+    /// aerodynamics onto this many natural modes (None: the full model).
+    pub modes: Option<usize>,
 }
 
 /// The analysis keys, each checked on its own; [`FlutterSettings`] checks

@@ -153,6 +153,12 @@ pub(super) struct RawExpansion {
     /// the maximum), at most 2 for Galerkin.
     #[schemars(range(min = 1, max = MAX_TERMS))]
     pub(super) torsion_terms: Option<i64>,
+    /// Flutter analyses only: project the structure and the aerodynamics onto
+    /// the first N natural modes (at the first sweep point), as NASTRAN's
+    /// modal flutter does; at most bending_terms + torsion_terms. Default:
+    /// the full assumed-mode model.
+    #[schemars(range(min = 1))]
+    pub(super) modes: Option<i64>,
 }
 
 /// The air.

@@ -104,11 +104,25 @@ pub(super) fn validate(path: &Path, raw: RawCase) -> Result<Case, Invalid> {
             Ok(v as usize)
         }
     };
+    let bending_terms = terms("expansion.bending_terms", e.and_then(|e| e.bending_terms))?;
+    let torsion_terms = terms("expansion.torsion_terms", e.and_then(|e| e.torsion_terms))?;
+    let size = bending_terms + torsion_terms;
+    let modes = match e.and_then(|e| e.modes) {
+        None => None,
+        Some(n) if n >= 1 && n as usize <= size => Some(n as usize),
+        Some(n) => return Err(bad(
+            "expansion.modes",
+            format!(
+                "must be a whole number from 1 to bending_terms + torsion_terms = {size}, not {n}"
+            ),
+        )),
+    };
     let expansion = Expansion {
         method,
         basis,
-        bending_terms: terms("expansion.bending_terms", e.and_then(|e| e.bending_terms))?,
-        torsion_terms: terms("expansion.torsion_terms", e.and_then(|e| e.torsion_terms))?,
+        bending_terms,
+        torsion_terms,
+        modes,
     };
     if method == ExpansionMethod::Galerkin && span.segments.len() > 1 {
         return Err(bad(
@@ -284,6 +298,7 @@ mod tests {
                 basis: BasisKind::Legendre,
                 bending_terms: 10,
                 torsion_terms: 10,
+                modes: None,
             }
         );
         assert_eq!((c.span.root, c.span.tip), (0.0, 2.0));
@@ -360,6 +375,12 @@ mod tests {
                 format!(
                     "must be a whole number from 1 to {MAX_TERMS} for this expansion method, not 0"
                 ),
+            ),
+            (
+                "[expansion]\nbending_terms = 3\ntorsion_terms = 2\nmodes = 6\n",
+                "expansion.modes",
+                "must be a whole number from 1 to bending_terms + torsion_terms = 5, not 6"
+                    .to_string(),
             ),
             (
                 "[air]\ndensity = 0\n",
