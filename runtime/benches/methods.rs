@@ -20,7 +20,9 @@ use std::hint::black_box;
 use std::path::PathBuf;
 
 fn load(name: &str, method: Method) -> Case {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../cases").join(name);
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../cases")
+        .join(name);
     let mut c = case::load(&path, &[]).unwrap_or_else(|e| panic!("{e}"));
     c.analysis.method = method;
     c
@@ -40,7 +42,9 @@ fn bare_solve(problem: &FlutterProblem) -> impl Fn() -> usize {
         }
         Theory::Harmonic(aero) => {
             let f = aero.force(problem.start.frequencies[1], &at);
-            let lhs = Mat::from_fn(n, n, |i, j| c64::new(structure.mass[(i, j)], 0.0) + f[(i, j)]);
+            let lhs = Mat::from_fn(n, n, |i, j| {
+                c64::new(structure.mass[(i, j)], 0.0) + f[(i, j)]
+            });
             let k = Mat::from_fn(n, n, |i, j| c64::new(structure.stiffness[(i, j)], 0.0));
             (None, Some((lhs, k)))
         }

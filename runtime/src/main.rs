@@ -52,6 +52,9 @@ struct MethodArgs {
     /// Inflow states, for the methods that have them.
     #[arg(long, allow_negative_numbers = true)]
     states: Option<i64>,
+    /// How many modes to track, from the lowest up (default: analysis.tracked_modes, else 6).
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
+    tracked_modes: Option<i64>,
 }
 
 impl MethodArgs {
@@ -69,16 +72,20 @@ impl MethodArgs {
                 },
             ));
         }
-        if let Some(n) = self.states {
-            let n = positive_integer(file, "--states", n)?;
-            let value = toml::Value::Integer(n as i64);
-            out.push((
-                "--states",
-                Override {
-                    key: "analysis.states".into(),
-                    value,
-                },
-            ));
+        let counts = [
+            ("--states", "analysis.states", self.states),
+            (
+                "--tracked-modes",
+                "analysis.tracked_modes",
+                self.tracked_modes,
+            ),
+        ];
+        for (option, key, n) in counts {
+            if let Some(n) = n {
+                let value = toml::Value::Integer(positive_integer(file, option, n)? as i64);
+                let key = key.into();
+                out.push((option, Override { key, value }));
+            }
         }
         Ok(out)
     }

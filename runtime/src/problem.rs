@@ -28,9 +28,6 @@ use crate::structure::Structure;
 use faer::{c64, Mat};
 use std::borrow::Cow;
 
-/// Number of structural modes tracked.
-pub const TRACKED_MODES: usize = 6;
-
 /// The solvers (`crate::solver`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum SolverKind {
@@ -149,7 +146,7 @@ impl<'a> FlutterProblem<'a> {
         };
         let first = model.structure(schedule.at(settings.from).rotor_speed);
         let modes = natural_modes(&first)?;
-        let mut start = StartModes::from_modes(&modes, TRACKED_MODES);
+        let mut start = StartModes::from_modes(&modes, settings.tracked_modes);
         let modal = model
             .case
             .expansion

@@ -3,9 +3,9 @@
 
 mod common;
 
+use aeroflutter::case::DEFAULT_TRACKED_MODES;
 use aeroflutter::case::{self, Case, Override};
 use aeroflutter::model::Model;
-use aeroflutter::problem::TRACKED_MODES;
 use common::{case, run, s, stderr};
 
 /// Goland at sea level in the monomial basis with 11 + 11 terms used to give
@@ -127,7 +127,7 @@ fn every_accepted_basis_gives_the_legendre_frequencies() {
                 for (i, (m, l)) in monomial
                     .iter()
                     .zip(&reference)
-                    .take(TRACKED_MODES)
+                    .take(DEFAULT_TRACKED_MODES)
                     .enumerate()
                 {
                     let error = if *l == 0.0 { *m } else { (m / l - 1.0).abs() };

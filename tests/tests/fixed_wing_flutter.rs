@@ -219,3 +219,29 @@ fn modal_reduction_converges_to_the_full_model() {
         );
     }
 }
+
+/// The tracked-mode count (`analysis.tracked_modes`, `--tracked-modes`):
+/// the trace has that many branches, and the Goland flutter point (mode 2,
+/// torsion) is the same whether 2, 6 or 10 modes are followed (1e-6: the
+/// k method's 1/k grid spans the highest tracked frequency, so its points
+/// move; every crossing is refined to 1e-7).
+#[test]
+fn the_tracked_mode_count_is_a_setting() {
+    for method in [Method::TheodorsenK, Method::TheodorsenPk, Method::WagnerP] {
+        let (u6, w6, mode) = first_flutter(&COARSE, method, None);
+        for n in [2, 10] {
+            let set = format!("analysis.tracked_modes={n}");
+            let case = load("goland.toml", &["sweep.points=41", &set]);
+            let a = analyse(&case, method, None).unwrap_or_else(|e| panic!("{e}"));
+            assert_eq!(a.trace.branches.len(), n, "{}", method.name());
+            let p = a.flutter.first().expect("flutter");
+            assert_eq!(p.mode, mode);
+            assert!(
+                rel(p.speed, u6).abs() < 1e-6 && rel(p.frequency, w6).abs() < 1e-6,
+                "{} with {n} modes: {} vs {u6}",
+                method.name(),
+                p.speed
+            );
+        }
+    }
+}

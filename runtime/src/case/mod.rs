@@ -19,8 +19,8 @@ pub use method::Method;
 pub use overrides::{check_numeric_key, parse_value, Override};
 pub(crate) use raw::RawCase;
 pub use settings::{
-    peters_he_totals, FlutterSettings, PetersHeStates, TheorySettings, PETERS_2D_DEFAULT_STATES,
-    PETERS_2D_MAX_STATES, PETERS_HE_DEFAULT_STATES,
+    peters_he_totals, FlutterSettings, PetersHeStates, TheorySettings, DEFAULT_TRACKED_MODES,
+    PETERS_2D_DEFAULT_STATES, PETERS_2D_MAX_STATES, PETERS_HE_DEFAULT_STATES,
 };
 
 use crate::error::InputError;
@@ -96,6 +96,8 @@ pub struct Analysis {
     pub inflow_ratio: Option<f64>,
     pub frequency_ratio: Option<f64>,
     pub forward_speed: Option<f64>,
+    /// How many modes a flutter analysis tracks (default 6).
+    pub tracked_modes: Option<usize>,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, JsonSchema)]

@@ -166,9 +166,9 @@ pub(super) struct RawExpansion {
 #[serde(deny_unknown_fields)]
 #[schemars(rename = "Air")]
 pub(super) struct RawAir {
-    /// Air density ρ, kg/m³ (> 0); the table is optional, default 1.225.
+    /// Air density ρ, kg/m³ (> 0); default 1.225 (sea level).
     #[schemars(extend("exclusiveMinimum" = 0))]
-    pub(super) density: f64,
+    pub(super) density: Option<f64>,
 }
 
 /// Settings of the flutter analysis; each method reads the ones it needs.
@@ -195,16 +195,23 @@ pub(super) struct RawAnalysis {
     /// off when absent). A cantilevered semi-span L: 2L/c.
     #[schemars(extend("exclusiveMinimum" = 0))]
     pub(super) aspect_ratio: Option<f64>,
-    /// Rotor: inflow ratio λ_i = v_i/(ΩR), default 0: Loewy's wake spacing h
-    /// (eq. 2-10) and the inflow models' through-flow.
+    /// Rotor: inflow ratio λ_i = v_i/(ΩR) ≥ 0, default 0: Loewy's wake
+    /// spacing h (eq. 2-10) and the inflow models' through-flow.
+    #[schemars(range(min = 0))]
     pub(super) inflow_ratio: Option<f64>,
     /// Rotor: Loewy's frequency ratio m = ω/(QΩ) held fixed (> 0); absent: m
     /// from each root's frequency.
     #[schemars(extend("exclusiveMinimum" = 0))]
     pub(super) frequency_ratio: Option<f64>,
-    /// Rotor: forward speed U∞, m/s, when the sweep is over rotor speed;
-    /// default 0.
+    /// Rotor: forward speed U∞ ≥ 0, m/s, when the sweep is over rotor
+    /// speed; default 0.
+    #[schemars(range(min = 0))]
     pub(super) forward_speed: Option<f64>,
+    /// How many modes a flutter analysis tracks, from the lowest natural
+    /// mode up (default 6; --tracked-modes overrides); at most the model's
+    /// degrees of freedom, or expansion.modes.
+    #[schemars(range(min = 1))]
+    pub(super) tracked_modes: Option<i64>,
 }
 
 /// The flutter sweep, evenly spaced; flutter points are refined between the
@@ -216,8 +223,9 @@ pub(super) struct RawSweep {
     /// "airspeed" (m/s, a wing) | "rotor_speed" (rpm, a rotor) |
     /// "forward_speed" (m/s, a rotor at its nominal speed).
     pub(super) variable: SweepVariable,
-    /// First value, in the variable's unit (m/s or rpm); ≥ 0 except for
-    /// forward_speed.
+    /// First value, in the variable's unit (m/s or rpm), ≥ 0 (> 0 for a
+    /// rotor-speed flutter sweep).
+    #[schemars(range(min = 0))]
     pub(super) from: f64,
     /// Last value, in the variable's unit (> from).
     pub(super) to: f64,

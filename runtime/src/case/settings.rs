@@ -10,6 +10,9 @@ use super::{Case, Kind, Method, Sweep, SweepVariable};
 use crate::error::InputError;
 use crate::operating::rpm_to_rad_s;
 
+/// Modes a flutter analysis tracks unless `analysis.tracked_modes` says.
+pub const DEFAULT_TRACKED_MODES: usize = 6;
+
 /// Default number of Peters–He states (a Table 3.1 total).
 pub const PETERS_HE_DEFAULT_STATES: usize = 21;
 
@@ -72,6 +75,8 @@ pub struct FlutterSettings {
     pub to: f64,
     /// U∞, m/s, of a rotor-speed sweep (0 otherwise).
     pub forward_speed: f64,
+    /// How many modes are tracked, from the lowest up.
+    pub tracked_modes: usize,
     /// Keys the analysis ignores, in words.
     pub warnings: Vec<String>,
 }
@@ -98,12 +103,6 @@ impl FlutterSettings {
             return Err(bad("sweep.from", "must be positive for a rotor-speed flutter sweep (the aerodynamics of a blade at rest vanish)".into()));
         }
         let inflow_ratio = a.inflow_ratio.unwrap_or(0.0);
-        if rotor && inflow_ratio < 0.0 {
-            return Err(bad(
-                "analysis.inflow_ratio",
-                format!("must not be negative, not {inflow_ratio} (λ = v/(ΩR) is the steady flow down through the disk; a wake above the rotor is not modelled)"),
-            ));
-        }
         let forward_speed = match sweep.variable {
             SweepVariable::RotorSpeed => a.forward_speed.unwrap_or(0.0),
             _ => {
@@ -116,12 +115,6 @@ impl FlutterSettings {
                 0.0
             }
         };
-        if forward_speed < 0.0 {
-            return Err(bad(
-                "analysis.forward_speed",
-                format!("must not be negative, not {forward_speed}"),
-            ));
-        }
         let theory = match method {
             Method::TheodorsenK | Method::TheodorsenPk => TheorySettings::Theodorsen,
             Method::LoewyK => {
@@ -187,6 +180,7 @@ impl FlutterSettings {
             from,
             to,
             forward_speed,
+            tracked_modes: a.tracked_modes.unwrap_or(DEFAULT_TRACKED_MODES),
             warnings,
         })
     }
@@ -244,8 +238,6 @@ mod tests {
                 &["analysis.method=\"loewy-k\"", "analysis.forward_speed=5"][..],
                 "analysis.method",
             ),
-            (&["analysis.inflow_ratio=-0.1"][..], "analysis.inflow_ratio"),
-            (&["analysis.forward_speed=-1"][..], "analysis.forward_speed"),
             (&["sweep.from=0"][..], "sweep.from"),
         ] {
             assert_eq!(key_of(sets), key, "{sets:?}");

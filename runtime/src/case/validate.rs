@@ -26,6 +26,14 @@ fn finite(key: &str, v: f64) -> Result<f64, Invalid> {
     }
 }
 
+fn non_negative(key: &str, v: f64) -> Result<f64, Invalid> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(v)
+    } else {
+        Err(bad(key, format!("must be a finite number ≥ 0, not {v}")))
+    }
+}
+
 pub(super) fn validate(path: &Path, raw: RawCase) -> Result<Case, Invalid> {
     let s = &raw.structure;
     let length = positive("structure.length", s.length)?;
@@ -110,12 +118,14 @@ pub(super) fn validate(path: &Path, raw: RawCase) -> Result<Case, Invalid> {
     let modes = match e.and_then(|e| e.modes) {
         None => None,
         Some(n) if n >= 1 && n as usize <= size => Some(n as usize),
-        Some(n) => return Err(bad(
-            "expansion.modes",
-            format!(
+        Some(n) => {
+            return Err(bad(
+                "expansion.modes",
+                format!(
                 "must be a whole number from 1 to bending_terms + torsion_terms = {size}, not {n}"
             ),
-        )),
+            ))
+        }
     };
     let expansion = Expansion {
         method,
@@ -132,7 +142,10 @@ pub(super) fn validate(path: &Path, raw: RawCase) -> Result<Case, Invalid> {
     }
 
     let air_density = match &raw.air {
-        Some(a) => positive("air.density", a.density)?,
+        Some(a) => match a.density {
+            Some(d) => positive("air.density", d)?,
+            None => 1.225,
+        },
         None => 1.225,
     };
 
@@ -177,17 +190,26 @@ pub(super) fn validate(path: &Path, raw: RawCase) -> Result<Case, Invalid> {
                     ))
                 }
             };
+            let most = expansion.modes.unwrap_or(size);
+            let tracked_modes = match a.tracked_modes {
+                None => None,
+                Some(n) if n >= 1 && n as usize <= most => Some(n as usize),
+                Some(n) => return Err(bad(
+                    "analysis.tracked_modes",
+                    format!("must be a whole number from 1 to {most} (the modes of the model{}), not {n}", if expansion.modes.is_some() { ", expansion.modes" } else { "" }),
+                )),
+            };
             if let Some(v) = a.aspect_ratio {
                 positive("analysis.aspect_ratio", v)?;
             }
             if let Some(v) = a.inflow_ratio {
-                finite("analysis.inflow_ratio", v)?;
+                non_negative("analysis.inflow_ratio", v)?;
             }
             if let Some(v) = a.frequency_ratio {
                 positive("analysis.frequency_ratio", v)?;
             }
             if let Some(v) = a.forward_speed {
-                finite("analysis.forward_speed", v)?;
+                non_negative("analysis.forward_speed", v)?;
             }
             Analysis {
                 method: a.method.unwrap_or_default(),
@@ -198,6 +220,7 @@ pub(super) fn validate(path: &Path, raw: RawCase) -> Result<Case, Invalid> {
                 inflow_ratio: a.inflow_ratio,
                 frequency_ratio: a.frequency_ratio,
                 forward_speed: a.forward_speed,
+                tracked_modes,
             }
         }
     };
@@ -214,7 +237,7 @@ pub(super) fn validate(path: &Path, raw: RawCase) -> Result<Case, Invalid> {
                     format!("must be greater than sweep.from = {from}, not {to}"),
                 ));
             }
-            if variable != SweepVariable::ForwardSpeed && from < 0.0 {
+            if from < 0.0 {
                 return Err(bad(
                     "sweep.from",
                     format!("must not be negative, not {from}"),
@@ -280,6 +303,13 @@ mod tests {
 
     pub(super) fn err(text: &str) -> (String, String) {
         check(text).expect_err("invalid case")
+    }
+
+    /// `[air]` is optional, and so is its one key.
+    #[test]
+    fn air_without_density_is_sea_level() {
+        let c = check(&format!("{WING}[air]\n")).unwrap();
+        assert_eq!(c.air_density, 1.225);
     }
 
     #[test]
@@ -381,6 +411,16 @@ mod tests {
                 "expansion.modes",
                 "must be a whole number from 1 to bending_terms + torsion_terms = 5, not 6"
                     .to_string(),
+            ),
+            (
+                "[analysis]\ninflow_ratio = -0.1\n",
+                "analysis.inflow_ratio",
+                "must be a finite number ≥ 0, not -0.1".to_string(),
+            ),
+            (
+                "[sweep]\nvariable = \"airspeed\"\nfrom = -5\nto = 5\npoints = 3\n",
+                "sweep.from",
+                "must not be negative, not -5".to_string(),
             ),
             (
                 "[air]\ndensity = 0\n",

@@ -49,6 +49,8 @@ pub fn table(fan: &Fan, count: usize) -> String {
 pub fn plot(case: &Case, fan: &Fan, nominal_rotor_speed: f64) -> plot::FanPlot {
     let table = &fan.modes;
     let n = table.iter().map(Vec::len).min().unwrap_or(0);
+    // A mode's kind can change along the fan; the legend names it at the last speed.
+    let last = fan.rpm.last().copied().unwrap_or(0.0);
     plot::FanPlot {
         title: format!("{}: fan diagram", case.title),
         rpm: fan.rpm.clone(),
@@ -56,7 +58,7 @@ pub fn plot(case: &Case, fan: &Fan, nominal_rotor_speed: f64) -> plot::FanPlot {
             .map(|i| {
                 let kind = table.last().map(|m| m[i].kind.name()).unwrap_or("");
                 (
-                    format!("mode {} ({kind})", i + 1),
+                    format!("mode {} ({kind} at {last:.0} rpm)", i + 1),
                     table.iter().map(|m| m[i].frequency).collect(),
                 )
             })

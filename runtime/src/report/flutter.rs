@@ -186,8 +186,19 @@ pub fn vg_plot(case: &Case, a: &FlutterAnalysis) -> plot::VgPlot {
                     }
                 }
             }
+            // A curve the damping window cannot show says so in the legend.
+            let finite: Vec<f64> = g.iter().copied().filter(|v| v.is_finite()).collect();
+            let note = if finite.is_empty() {
+                ": no root in the sweep".to_string()
+            } else if finite.iter().all(|v| *v < plot::DAMPING_MIN) {
+                format!(": g < {} throughout, below the plot", plot::DAMPING_MIN)
+            } else if finite.iter().all(|v| *v > plot::DAMPING_MAX) {
+                format!(": g > {} throughout, above the plot", plot::DAMPING_MAX)
+            } else {
+                String::new()
+            };
             plot::ModeCurve {
-                name: format!("mode {} ({})", b.mode, b.kind.name()),
+                name: format!("mode {} ({}){note}", b.mode, b.kind.name()),
                 x,
                 damping: g,
                 frequency: w,
