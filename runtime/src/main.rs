@@ -117,7 +117,7 @@ fn positive_integer(file: &Path, option: &str, n: i64) -> Result<usize, Error> {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Natural frequencies and mode shapes (free vibration).
+    /// Natural frequencies and mode shapes (free vibration; --json gives each shape along the span).
     #[command(
         after_help = "Example:\n  aeroflutter modes cases/goland.toml --count 5\n  aeroflutter modes cases/couch.toml --rpm 0"
     )]
@@ -391,7 +391,7 @@ fn run(cli: &Cli) -> Result<(), Error> {
             let modes = model.modes(omega)?;
             let modes = &modes[..count.min(modes.len())];
             if common.json {
-                emit(&to_json(&ModesDocument::new(modes)))
+                emit(&to_json(&ModesDocument::new(&model, modes)))
             } else {
                 emit(&report::modes::table(&case, omega, modes))
             }

@@ -1,7 +1,9 @@
 //! Free vibration: natural frequencies and mode shapes, and the fan diagram.
 
+use crate::basis::Basis;
 use crate::error::AnalysisError;
 use crate::linalg;
+use crate::section::Span;
 use crate::structure::Structure;
 use faer::Mat;
 use serde::Serialize;
@@ -87,6 +89,36 @@ impl Mode {
     pub fn frequency_hz(&self) -> f64 {
         self.frequency / (2.0 * std::f64::consts::PI)
     }
+
+    /// The shape along the span: h(r) = Σ q_h W(x) (m, positive down) and
+    /// θ(r) = Σ q_θ Θ(x) (rad, nose up) at `points` evenly spaced radii from
+    /// root to tip, for the M-normalised coordinates (unit generalized mass).
+    pub fn along_span(&self, basis: &Basis, span: &Span, points: usize) -> ModeShape {
+        let mut shape = ModeShape::default();
+        let (mut w, mut t) = (vec![0.0; basis.nw], vec![0.0; basis.nt]);
+        let (qh, qt) = self.shape.split_at(basis.nw.min(self.shape.len()));
+        let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
+        for i in 0..points {
+            let x = i as f64 / (points.max(2) - 1) as f64;
+            kernels::shapes::eval(basis.flap, 0, x, &mut w);
+            kernels::shapes::eval(basis.torsion, 0, x, &mut t);
+            shape.r.push(span.root + span.length() * x);
+            shape.h.push(dot(qh, &w));
+            shape.theta.push(dot(qt, &t));
+        }
+        shape
+    }
+}
+
+/// A mode's shape at radii along the span.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct ModeShape {
+    /// r, m.
+    pub r: Vec<f64>,
+    /// h, m (positive down).
+    pub h: Vec<f64>,
+    /// θ, rad (nose up).
+    pub theta: Vec<f64>,
 }
 
 /// All natural modes of the structure, in ascending frequency.
@@ -180,6 +212,37 @@ mod tests {
         assert_eq!(
             kinds,
             [Torsion, Flap, Torsion, Torsion, Torsion, Torsion, Coupled]
+        );
+    }
+
+    /// A clamped wing's shapes vanish at the root, and the span values are
+    /// the shape functions weighted by the coordinates (at the tip, x = 1).
+    #[test]
+    fn shapes_along_the_span() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../cases/goland.toml");
+        let case = case::load(&path, &[]).unwrap();
+        let basis = Basis::for_case(&case);
+        let s = Structure::assemble(&Integrator::new(&case.span), basis, 0.0);
+        let modes = natural_modes(&s).unwrap();
+        for m in &modes[..3] {
+            let shape = m.along_span(&basis, &case.span, 11);
+            assert_eq!(
+                (shape.r.len(), shape.r[0], shape.r[10]),
+                (11, 0.0, case.span.tip)
+            );
+            assert!(shape.h[0].abs() < 1e-12 && shape.theta[0].abs() < 1e-12);
+            let (mut w, mut t) = (vec![0.0; basis.nw], vec![0.0; basis.nt]);
+            kernels::shapes::eval(basis.flap, 0, 1.0, &mut w);
+            kernels::shapes::eval(basis.torsion, 0, 1.0, &mut t);
+            let h: f64 = (0..basis.nw).map(|i| m.shape[i] * w[i]).sum();
+            let th: f64 = (0..basis.nt).map(|i| m.shape[basis.nw + i] * t[i]).sum();
+            assert!((shape.h[10] - h).abs() <= 1e-12 * h.abs().max(1.0));
+            assert!((shape.theta[10] - th).abs() <= 1e-12 * th.abs().max(1.0));
+        }
+        // The first mode is the bending one: its tip deflection dominates.
+        let first = modes[0].along_span(&basis, &case.span, 11);
+        assert!(
+            first.h[10].abs() > first.theta[10].abs() * case.span.segments[0].section.half_chord()
         );
     }
 }

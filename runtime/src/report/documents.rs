@@ -6,7 +6,8 @@ use crate::case::{Case, Kind, SweepVariable};
 use crate::error::Error;
 use crate::fan::Fan;
 use crate::flutter::{FlutterAnalysis, Verdict};
-use crate::modes::{Mode, ModeKind};
+use crate::model::Model;
+use crate::modes::{Mode, ModeKind, ModeShape};
 use crate::operating::rad_s_to_rpm;
 use crate::solver::{Branch, DivergencePoint, FlutterPoint, Root};
 use serde::Serialize;
@@ -21,6 +22,9 @@ pub struct ModeEntry {
     pub kind: ModeKind,
     /// Share of the strain energy in bending, 0..1.
     pub flap_energy_share: f64,
+    /// The shape along the span (`modes --json`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub shape: Option<ModeShape>,
 }
 
 impl From<&Mode> for ModeEntry {
@@ -31,6 +35,7 @@ impl From<&Mode> for ModeEntry {
             frequency_hz: m.frequency_hz(),
             kind: m.kind,
             flap_energy_share: m.flap_share,
+            shape: None,
         }
     }
 }
@@ -41,10 +46,20 @@ pub struct ModesDocument {
     pub modes: Vec<ModeEntry>,
 }
 
+/// Radii at which `modes --json` gives each shape.
+pub const SHAPE_POINTS: usize = 21;
+
 impl ModesDocument {
-    pub fn new(modes: &[Mode]) -> Self {
+    /// The modes, each with its shape at [`SHAPE_POINTS`] radii.
+    pub fn new(model: &Model, modes: &[Mode]) -> Self {
         ModesDocument {
-            modes: modes.iter().map(ModeEntry::from).collect(),
+            modes: modes
+                .iter()
+                .map(|m| ModeEntry {
+                    shape: Some(m.along_span(&model.basis, &model.case.span, SHAPE_POINTS)),
+                    ..ModeEntry::from(m)
+                })
+                .collect(),
         }
     }
 }
