@@ -10,7 +10,9 @@
 
 use crate::basis::Basis;
 use crate::section::{Section, Span};
+use faer::Mat;
 use gauss_quad::GaussLegendre;
+use std::sync::OnceLock;
 
 /// One quadrature node: radius, weight (dr), section and shape values.
 #[derive(Clone, Debug)]
@@ -30,6 +32,26 @@ pub struct Node {
 #[derive(Clone, Debug)]
 pub struct SpanQuadrature {
     pub nodes: Vec<Node>,
+    /// The shape values at the nodes as matrices (nodes × nw, nodes × nt),
+    /// built on first use.
+    shapes: OnceLock<(Mat<f64>, Mat<f64>)>,
+}
+
+impl SpanQuadrature {
+    /// W and Θ at the nodes, one row per node: (nodes × nw, nodes × nt).
+    pub fn shape_matrices(&self) -> &(Mat<f64>, Mat<f64>) {
+        self.shapes.get_or_init(|| {
+            let rows = self.nodes.len();
+            let (nw, nt) = self
+                .nodes
+                .first()
+                .map_or((0, 0), |n| (n.w.len(), n.theta.len()));
+            (
+                Mat::from_fn(rows, nw, |k, j| self.nodes[k].w[j]),
+                Mat::from_fn(rows, nt, |k, j| self.nodes[k].theta[j]),
+            )
+        })
+    }
 }
 
 /// Default nodes per segment: enough for the twelve-to-sixteen-term bases of the
@@ -40,7 +62,10 @@ impl SpanQuadrature {
     /// `per_segment` Gauss–Legendre nodes on every segment (at least 2).
     pub fn new(span: &Span, basis: &Basis, per_segment: usize) -> SpanQuadrature {
         let Ok(rule) = GaussLegendre::new(per_segment.max(2)) else {
-            return SpanQuadrature { nodes: Vec::new() };
+            return SpanQuadrature {
+                nodes: Vec::new(),
+                shapes: OnceLock::new(),
+            };
         };
         let l = span.length();
         let mut nodes = Vec::new();
@@ -64,7 +89,10 @@ impl SpanQuadrature {
                 });
             }
         }
-        SpanQuadrature { nodes }
+        SpanQuadrature {
+            nodes,
+            shapes: OnceLock::new(),
+        }
     }
 }
 

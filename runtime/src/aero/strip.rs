@@ -188,8 +188,21 @@ pub fn rotor_force(
     deficiency: &dyn Fn(f64, &Section) -> c64,
 ) -> Mat<c64> {
     let n = nw + nt;
-    let mut f = Mat::<c64>::zeros(n, n);
-    for node in &quadrature.nodes {
+    let nodes = quadrature.nodes.len();
+    let (w, theta) = quadrature.shape_matrices();
+    if nodes == 0 || w.ncols() != nw || theta.ncols() != nt {
+        return Mat::zeros(n, n);
+    }
+    // F[W rows] = Wᵀ P_W and F[Θ rows] = Θᵀ P_Θ, with W, Θ the shape values
+    // at the nodes (nodes × nw, nodes × nt) and P the node loads per unit
+    // coordinate times the weight: real and imaginary parts as real products.
+    let mut p = [
+        Mat::<f64>::zeros(nodes, n),
+        Mat::<f64>::zeros(nodes, n),
+        Mat::<f64>::zeros(nodes, n),
+        Mat::<f64>::zeros(nodes, n),
+    ];
+    for (k, node) in quadrature.nodes.iter().enumerate() {
         let s = &node.section;
         let b = s.half_chord();
         let u = at.speed_at(node.r);
@@ -201,26 +214,31 @@ pub fn rotor_force(
         let [l_h, l_t, m_h, m_t] =
             section_coefficients(rho, b, s.elastic_axis, u.max(0.0), omega, c);
         let wt = node.weight;
-        for i in 0..nw {
-            let wi = node.w[i] * wt;
-            for j in 0..nw {
-                f[(i, j)] -= l_h * (wi * node.w[j]);
-            }
-            for j in 0..nt {
-                f[(i, nw + j)] -= l_t * (wi * node.theta[j]);
-            }
+        let (l_h, l_t, m_h, m_t) = (-l_h * wt, -l_t * wt, m_h * wt, m_t * wt);
+        for j in 0..nw {
+            let x = node.w[j];
+            p[0][(k, j)] = l_h.re * x;
+            p[1][(k, j)] = l_h.im * x;
+            p[2][(k, j)] = m_h.re * x;
+            p[3][(k, j)] = m_h.im * x;
         }
-        for i in 0..nt {
-            let ti = node.theta[i] * wt;
-            for j in 0..nw {
-                f[(nw + i, j)] += m_h * (ti * node.w[j]);
-            }
-            for j in 0..nt {
-                f[(nw + i, nw + j)] += m_t * (ti * node.theta[j]);
-            }
+        for j in 0..nt {
+            let x = node.theta[j];
+            p[0][(k, nw + j)] = l_t.re * x;
+            p[1][(k, nw + j)] = l_t.im * x;
+            p[2][(k, nw + j)] = m_t.re * x;
+            p[3][(k, nw + j)] = m_t.im * x;
         }
     }
-    f
+    let (wr, wi) = (w.transpose() * &p[0], w.transpose() * &p[1]);
+    let (tr, ti) = (theta.transpose() * &p[2], theta.transpose() * &p[3]);
+    Mat::from_fn(n, n, |i, j| {
+        if i < nw {
+            c64::new(wr[(i, j)], wi[(i, j)])
+        } else {
+            c64::new(tr[(i - nw, j)], ti[(i - nw, j)])
+        }
+    })
 }
 
 #[cfg(test)]
