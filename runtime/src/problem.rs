@@ -280,6 +280,10 @@ impl Plant for FlutterProblem<'_> {
         &self.start
     }
 
+    fn structural_damping(&self) -> f64 {
+        self.model.case.structural_damping
+    }
+
     /// k = b_ref ω / U at three-quarter radius (U∞ on a wing).
     fn place(&self, at: &Operating, roots: &mut [Root]) {
         let u = at.reference_speed(self.model.case.span.tip);

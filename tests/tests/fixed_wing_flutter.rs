@@ -245,3 +245,26 @@ fn the_tracked_mode_count_is_a_setting() {
         }
     }
 }
+
+/// Structural damping (`structure.damping`, issue 13): the k method's
+/// (1 + i g_s)K and the p-k method's viscous equivalent (g_s/ω)K at the
+/// mode's own frequency are the same force on harmonic motion, so both give
+/// the same flutter point (0.5 %, as NASTRAN's V-g reading: the aerodynamic
+/// damping required crosses the structural damping available), above the
+/// undamped one: 146.79 → 149.67 m/s at g_s = 0.02, 151.07 at 0.03.
+#[test]
+fn structural_damping_raises_the_flutter_speed_alike_in_k_and_pk() {
+    let (u0, _, _) = first_flutter(&COARSE, Method::TheodorsenK, None);
+    let mut previous = u0;
+    for g in ["0.02", "0.03"] {
+        let set = format!("structure.damping={g}");
+        let (uk, wk, _) = first_flutter(&["sweep.points=41", &set], Method::TheodorsenK, None);
+        let (up, wp, _) = first_flutter(&["sweep.points=41", &set], Method::TheodorsenPk, None);
+        assert!(uk > previous * 1.005, "g_s = {g}: {uk} vs {previous}");
+        assert!(
+            rel(uk, up).abs() < 5e-3 && rel(wk, wp).abs() < 5e-3,
+            "g_s = {g}: k {uk}, p-k {up}"
+        );
+        previous = uk;
+    }
+}

@@ -126,6 +126,8 @@ pub struct Case {
     pub span: Span,
     pub expansion: Expansion,
     pub air_density: f64,
+    /// g_s, the structural damping coefficient (`structure.damping`).
+    pub structural_damping: f64,
     pub analysis: Analysis,
     pub sweep: Option<Sweep>,
 }

@@ -59,6 +59,11 @@ pub(super) struct RawStructure {
     /// Rotor only, required there: nominal rotor speed Ω0, rpm (> 0).
     #[schemars(extend("exclusiveMinimum" = 0))]
     pub(super) rotor_speed_rpm: Option<f64>,
+    /// Structural damping coefficient g_s ≥ 0 (default 0): hysteretic
+    /// (1 + i g_s)K in the k and modified k methods, its viscous equivalent
+    /// at each mode's frequency in the p-k and p methods. 0.02–0.03 is common.
+    #[schemars(range(min = 0, max = 1))]
+    pub(super) damping: Option<f64>,
     /// Young's modulus E, Pa, for sections that give i_zz.
     #[schemars(extend("exclusiveMinimum" = 0))]
     pub(super) e_modulus: Option<f64>,

@@ -89,6 +89,16 @@ pub(super) fn validate(path: &Path, raw: RawCase) -> Result<Case, Invalid> {
         }
     };
     let span = span::validate_span(s, root, length)?;
+    let structural_damping = match s.damping {
+        None => 0.0,
+        Some(g) if g.is_finite() && (0.0..=1.0).contains(&g) => g,
+        Some(g) => {
+            return Err(bad(
+                "structure.damping",
+                format!("must be a structural damping coefficient from 0 to 1, not {g}"),
+            ))
+        }
+    };
 
     let e = raw.expansion.as_ref();
     let method = e
@@ -277,6 +287,7 @@ pub(super) fn validate(path: &Path, raw: RawCase) -> Result<Case, Invalid> {
         span,
         expansion,
         air_density,
+        structural_damping,
         analysis,
         sweep,
     })

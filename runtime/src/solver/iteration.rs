@@ -26,6 +26,8 @@ pub struct HarmonicPoint<'a> {
     pub structure: &'a Structure,
     pub aero: &'a dyn HarmonicAero,
     pub at: Operating,
+    /// g_s ([`Plant::structural_damping`]).
+    pub structural_damping: f64,
 }
 
 /// All roots at a point with the aerodynamics evaluated at ω: the
@@ -68,6 +70,7 @@ impl Iterated<'_> {
             structure: &structure,
             aero: self.aero,
             at,
+            structural_damping: self.plant.structural_damping(),
         };
         let mut out = f(&AtPoint {
             point: &point,

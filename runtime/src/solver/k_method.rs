@@ -36,11 +36,12 @@ impl RootSolver for KMethod<'_> {
         let (mass, stiffness) = (&structure.mass, &structure.stiffness);
         // At fixed k, F(ω, bω/k) / ω² does not depend on ω: evaluate at ω = 1.
         let a = self.aero.force(1.0, &at);
-        let roots = pencil_roots(mass, stiffness, &a).map_err(|e| {
-            AnalysisError(format!(
-                "the k-method eigenproblem at 1/k = {reduced_velocity:.4} failed ({e})"
-            ))
-        })?;
+        let roots =
+            pencil_roots(mass, stiffness, self.plant.structural_damping(), &a).map_err(|e| {
+                AnalysisError(format!(
+                    "the k-method eigenproblem at 1/k = {reduced_velocity:.4} failed ({e})"
+                ))
+            })?;
         Ok(roots
             .into_iter()
             .map(|(omega, damping, shape)| Root {
@@ -55,19 +56,23 @@ impl RootSolver for KMethod<'_> {
     }
 }
 
-/// The roots (ω, g, shape) of (M + A) q = λ K q with λ = (1 + ig)/ω²
-/// (eqs. 3-34, 3-35; eq. 4-24 with A = F(ω)/ω²), by QZ: K is not inverted,
+/// The roots (ω, g, shape) of (M + A) q = λ (1 + i g_s) K q with
+/// λ = (1 + ig)/ω² (eqs. 3-34, 3-35; eq. 4-24 with A = F(ω)/ω²): g is the
+/// damping required beyond the structure's own g_s, so g = 0 is the flutter
+/// point with structural damping g_s (NASTRAN's V-g reading). By QZ: K is not inverted,
 /// so a nearly singular K (a hinged blade near rest) costs no accuracy.
 /// Roots with Re λ ≤ 0 or λ not finite (ω² ≤ 0, or K singular) are not
 /// oscillations and are left out.
 pub(super) fn pencil_roots(
     mass: &Mat<f64>,
     stiffness: &Mat<f64>,
+    structural_damping: f64,
     a: &Mat<c64>,
 ) -> Result<Vec<(f64, f64, Vec<c64>)>, linalg::LinalgError> {
     let n = mass.nrows();
     let lhs = Mat::<c64>::from_fn(n, n, |i, j| c64::new(mass[(i, j)], 0.0) + a[(i, j)]);
-    let k = Mat::<c64>::from_fn(n, n, |i, j| c64::new(stiffness[(i, j)], 0.0));
+    let hysteretic = c64::new(1.0, structural_damping);
+    let k = Mat::<c64>::from_fn(n, n, |i, j| hysteretic * stiffness[(i, j)]);
     let eig = linalg::generalized_eig_complex(lhs.as_ref(), k.as_ref())?;
     Ok(eig
         .values

@@ -38,6 +38,9 @@ pub trait Plant: Sync {
     fn start(&self) -> &StartModes;
     /// Gives the roots of a sweep point their reported reduced frequency.
     fn place(&self, at: &Operating, roots: &mut [Root]);
+    /// g_s, the structural damping coefficient: (1 + i g_s)K in the k-type
+    /// methods, its viscous equivalent at each mode's frequency otherwise.
+    fn structural_damping(&self) -> f64;
 }
 
 /// One root of the flutter problem.
