@@ -250,6 +250,8 @@ pub struct FlutterDocument<'a> {
     pub verdict: VerdictEntry,
     pub gaps: Vec<GapEntry>,
     pub eigen_solves: usize,
+    /// g_s of `structure.damping`.
+    pub structural_damping: f64,
     pub warnings: &'a [String],
 }
 
@@ -330,6 +332,7 @@ impl<'a> FlutterDocument<'a> {
                 })
                 .collect(),
             eigen_solves: a.trace.solves,
+            structural_damping: case.structural_damping,
             warnings: &a.warnings,
         }
     }

@@ -66,6 +66,12 @@ pub fn table(case: &Case, a: &FlutterAnalysis) -> String {
         a.method.name(),
         a.method.summary()
     );
+    if case.structural_damping > 0.0 {
+        out.push_str(&format!(
+            "structural damping g_s = {} (flutter where the damping required reaches it)\n",
+            case.structural_damping
+        ));
+    }
     if a.flutter.is_empty() && a.divergence.is_empty() {
         out.push_str(&summary(a));
         out.push('\n');
