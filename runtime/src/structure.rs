@@ -9,6 +9,8 @@
 //! Generalized coordinates q = [q_h (nw); q_θ (nt)].
 
 use crate::basis::{Basis, BlockFn, Integrator};
+use crate::error::AnalysisError;
+use crate::linalg;
 use faer::Mat;
 
 /// M and K of the beam, both (nw + nt) square.
@@ -87,6 +89,51 @@ impl Structure {
             basis,
             mass: m,
             stiffness: k,
+        }
+    }
+}
+
+impl Structure {
+    /// The viscous damping C = M Φ diag(g ω_j) Φᵀ M that damps every natural
+    /// mode j (K φ = ω² M φ, ΦᵀMΦ = I) as the hysteretic i g K does at its
+    /// own frequency: modal damping ratio g/2. The p method's form of
+    /// `structure.damping`; rigid modes (ω = 0) get none.
+    pub fn modal_damping(&self, g: f64) -> Result<Mat<f64>, AnalysisError> {
+        let (values, phi) =
+            linalg::sym_generalized_eig(self.stiffness.as_ref(), self.mass.as_ref()).map_err(
+                |e| AnalysisError(format!("the modes for the structural damping failed: {e}")),
+            )?;
+        let n = self.mass.nrows();
+        let mphi = &self.mass * &phi;
+        let scaled = Mat::from_fn(n, values.len(), |i, j| {
+            mphi[(i, j)] * g * values[j].max(0.0).sqrt()
+        });
+        Ok(&scaled * mphi.transpose())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::case;
+    use std::path::Path;
+
+    /// Φᵀ C Φ = diag(g ω_j): each natural mode gets the damping ratio g/2.
+    #[test]
+    fn modal_damping_damps_each_mode_by_g_omega() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../cases/goland.toml");
+        let c = case::load(&path, &[]).unwrap();
+        let s = Structure::assemble(&Integrator::new(&c.span), Basis::for_case(&c), 0.0);
+        let damping = s.modal_damping(0.03).unwrap();
+        let (values, phi) =
+            linalg::sym_generalized_eig(s.stiffness.as_ref(), s.mass.as_ref()).unwrap();
+        let modal = phi.transpose() * &damping * &phi;
+        let scale = 0.03 * values.last().unwrap().sqrt();
+        for i in 0..values.len() {
+            for j in 0..values.len() {
+                let want = if i == j { 0.03 * values[i].sqrt() } else { 0.0 };
+                assert!((modal[(i, j)] - want).abs() < 1e-9 * scale, "({i}, {j})");
+            }
         }
     }
 }
