@@ -1,6 +1,6 @@
 //! Diagonal balancing of a non-symmetric matrix before its eigensolve.
 
-use super::{all_finite, norm2, Scalar};
+use super::{all_finite, norm2_fast, Scalar};
 use faer::Mat;
 
 /// Balances a square matrix in place: `A ← D⁻¹ A D` with `D` diagonal, made of
@@ -33,10 +33,10 @@ pub fn balance<T: Scalar>(a: &mut Mat<T>) -> Vec<f64> {
     for _ in 0..MAX_SWEEPS {
         let mut changed = false;
         for i in 0..n {
-            let col = (0..n).filter(|&j| j != i).map(|j| a[(j, i)].modulus());
-            let row = (0..n).filter(|&j| j != i).map(|j| a[(i, j)].modulus());
-            let mut c = norm2(col);
-            let mut r = norm2(row);
+            let col = (0..n).filter(|&j| j != i).map(|j| a[(j, i)]);
+            let row = (0..n).filter(|&j| j != i).map(|j| a[(i, j)]);
+            let mut c = norm2_fast(col);
+            let mut r = norm2_fast(row);
             let mut ca = (0..n).map(|j| a[(j, i)].modulus()).fold(0.0, f64::max);
             let mut ra = (0..n).map(|j| a[(i, j)].modulus()).fold(0.0, f64::max);
             if c == 0.0 || r == 0.0 {

@@ -1,7 +1,8 @@
 //! Eigenvalues and right eigenvectors of non-symmetric matrices.
 
 use super::{
-    all_finite, balance, norm2, square_finite, Eigen, LinalgError, Scalar, EIG_RESIDUAL_TOL,
+    all_finite, balance, norm2, norm2_fast, square_finite, Eigen, LinalgError, Scalar,
+    EIG_RESIDUAL_TOL,
 };
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::evd::{evd_cplx, evd_real, evd_scratch, ComputeEigenvectors};
@@ -111,15 +112,55 @@ fn eig_real_impl(a: MatRef<'_, f64>, balanced: bool) -> Result<Eigen, LinalgErro
         Default::default(),
     )
     .map_err(|_| LinalgError::NoConvergence)?;
+    finish_real(b.as_ref(), &s_re, &s_im, u, &scale)
+}
+
+/// [`finish_eigen`] for a real matrix, in real arithmetic on the real Schur
+/// vectors: the pair y = p ± iq of λ = α ± iβ has the residual
+/// (Bp − αp + βq) ± i(Bq − βp − αq), so one real product B·U checks every
+/// eigenpair (the same test as [`finish_eigen`]'s, a quarter of its work).
+fn finish_real(
+    b: MatRef<'_, f64>,
+    s_re: &faer::diag::Diag<f64>,
+    s_im: &faer::diag::Diag<f64>,
+    u: Mat<f64>,
+    scale: &[f64],
+) -> Result<Eigen, LinalgError> {
+    let n = b.nrows();
+    if !(0..n).all(|j| s_re[j].is_finite() && s_im[j].is_finite()) || !all_finite(u.as_ref()) {
+        return Err(LinalgError::NonFinite);
+    }
+    let bu = b * u.as_ref();
+    let b_norm = norm2_fast((0..n).flat_map(|j| (0..n).map(move |i| b[(i, j)])));
+    // A norm that overflows (entries near f64::MAX) makes the residual test
+    // vacuous: no result rather than an unchecked one.
+    if !b_norm.is_finite() || !all_finite(bu.as_ref()) {
+        return Err(LinalgError::NonFinite);
+    }
+    let check = |res: f64, y_norm: f64| {
+        if y_norm == 0.0 || res.is_nan() || res > EIG_RESIDUAL_TOL * b_norm * y_norm {
+            Err(LinalgError::NoConvergence)
+        } else {
+            Ok(())
+        }
+    };
     let mut values = vec![c64::new(0.0, 0.0); n];
-    let mut y = Mat::<c64>::zeros(n, n);
+    let mut x = Mat::<c64>::zeros(n, n);
     let mut j = 0;
     while j < n {
         let (re, im) = (s_re[j], s_im[j]);
         if im == 0.0 {
             values[j] = c64::new(re, 0.0);
+            let p = u.col(j);
+            let y_norm = norm2_fast((0..n).map(|i| p[i]));
+            let res = norm2_fast((0..n).map(|i| bu[(i, j)] - re * p[i]));
+            check(res, y_norm)?;
+            let (big, at) = largest(n, |i| p[i].abs() * scale[i])?;
+            // Real and positive at its largest entry, of unit norm.
+            let f = if p[at] < 0.0 { -1.0 / big } else { 1.0 / big };
+            let norm = norm2_fast((0..n).map(|i| p[i] * scale[i] * f));
             for i in 0..n {
-                y[(i, j)] = c64::new(u[(i, j)], 0.0);
+                x[(i, j)] = c64::new(p[i] * scale[i] * f / norm, 0.0);
             }
             j += 1;
         } else {
@@ -128,15 +169,54 @@ fn eig_real_impl(a: MatRef<'_, f64>, balanced: bool) -> Result<Eigen, LinalgErro
             }
             values[j] = c64::new(re, im);
             values[j + 1] = c64::new(re, -im);
+            let (p, q) = (u.col(j), u.col(j + 1));
+            let y_norm = norm2_fast((0..n).flat_map(|i| [p[i], q[i]]));
+            let res = norm2_fast((0..n).flat_map(|i| {
+                [
+                    bu[(i, j)] - re * p[i] + im * q[i],
+                    bu[(i, j + 1)] - im * p[i] - re * q[i],
+                ]
+            }));
+            check(res, y_norm)?;
+            // As `normalize_column`; the conjugate column is the conjugate.
+            let y = |i: usize| c64::new(p[i], q[i]);
+            let (big, at) = largest(n, |i| y(i).modulus() * scale[i])?;
             for i in 0..n {
-                y[(i, j)] = c64::new(u[(i, j)], u[(i, j + 1)]);
-                y[(i, j + 1)] = c64::new(u[(i, j)], -u[(i, j + 1)]);
+                x[(i, j)] = y(i).scaled(scale[i] / big);
+            }
+            let pivot = x[(at, j)];
+            let phase = pivot.conj().scaled(1.0 / pivot.modulus());
+            let norm = norm2_fast((0..n).map(|i| x[(i, j)]));
+            for i in 0..n {
+                let v = (x[(i, j)] * phase).scaled(1.0 / norm);
+                x[(i, j)] = v;
+                x[(i, j + 1)] = v.conj();
             }
             j += 2;
         }
     }
-    let bc = Mat::<c64>::from_fn(n, n, |i, j| c64::new(b[(i, j)], 0.0));
-    finish_eigen(bc.as_ref(), values, y, &scale)
+    if !all_finite(x.as_ref()) {
+        return Err(LinalgError::NonFinite);
+    }
+    Ok(Eigen { values, vectors: x })
+}
+
+/// The largest of `m(0..n)` and where it is (the first such), refused if it
+/// is zero or not finite.
+fn largest(n: usize, m: impl Fn(usize) -> f64) -> Result<(f64, usize), LinalgError> {
+    let mut big = 0.0;
+    let mut at = 0;
+    for i in 0..n {
+        let v = m(i);
+        if v > big {
+            big = v;
+            at = i;
+        }
+    }
+    if !(big > 0.0 && big.is_finite()) {
+        return Err(LinalgError::NonFinite);
+    }
+    Ok((big, at))
 }
 
 /// Eigenvalues and right eigenvectors of a complex matrix (balanced first,

@@ -78,6 +78,8 @@ pub trait Scalar: faer::traits::ComplexField + Copy + sealed::Sealed {
     fn scaled(self, f: f64) -> Self;
     /// Both parts finite.
     fn finite(self) -> bool;
+    /// |x|², without the scaling of |x| (may overflow or underflow).
+    fn abs2(self) -> f64;
 }
 
 mod sealed {
@@ -96,6 +98,9 @@ impl Scalar for f64 {
     fn finite(self) -> bool {
         self.is_finite()
     }
+    fn abs2(self) -> f64 {
+        self * self
+    }
 }
 
 impl Scalar for c64 {
@@ -107,6 +112,9 @@ impl Scalar for c64 {
     }
     fn finite(self) -> bool {
         self.re.is_finite() && self.im.is_finite()
+    }
+    fn abs2(self) -> f64 {
+        self.re * self.re + self.im * self.im
     }
 }
 
@@ -122,6 +130,22 @@ fn norm2(values: impl Iterator<Item = f64> + Clone) -> f64 {
     }
     big * values.map(|v| (v / big) * (v / big)).sum::<f64>().sqrt()
 }
+
+/// 2-norm of a sequence from the plain sum of squares where that is safe
+/// (neither overflowed nor so small that underflow could matter), from the
+/// scaled [`norm2`] of the moduli otherwise.
+fn norm2_fast<T: Scalar>(values: impl Iterator<Item = T> + Clone) -> f64 {
+    let sum: f64 = values.clone().map(Scalar::abs2).sum();
+    if sum.is_finite() && sum > SAFE_SUM_OF_SQUARES {
+        sum.sqrt()
+    } else {
+        norm2(values.map(Scalar::modulus))
+    }
+}
+
+/// Below this a sum of squares may have lost accuracy to underflow (and zero
+/// is left to the scaled norm too, which returns it exactly).
+const SAFE_SUM_OF_SQUARES: f64 = 1e-250;
 
 /// The power of two nearest to `x` (> 0, finite), so that scaling by it is exact.
 fn pow2_near(x: f64) -> f64 {
