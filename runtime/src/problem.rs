@@ -97,7 +97,7 @@ fn method<'a>(
         Kind::Rotor { blades, .. } => (case.span.tip, blades, true),
     };
     let harmonic = |d| Theory::Harmonic(Box::new(StripTheory::new(model, d)));
-    let finite_state = |states| Theory::StateSpace(Box::new(FiniteStateTheory { model, states }));
+    let finite_state = |states| Theory::StateSpace(Box::new(FiniteStateTheory::new(model, states)));
     let inflow = |kind, inflow_ratio| {
         Theory::StateSpace(Box::new(InflowTheory::new(model, kind, inflow_ratio)))
     };

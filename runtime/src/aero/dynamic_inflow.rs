@@ -17,6 +17,7 @@
 
 use super::finite_state::{quasi_steady, LoadModel};
 use super::inflow::{self, Flow, InflowModel};
+use super::state_space::{Homogeneity, UnitModel, UnitModels};
 use super::{StateSpace, StateSpaceAero};
 use crate::basis::Integrator;
 use crate::case::PetersHeStates;
@@ -206,7 +207,26 @@ pub struct InflowTheory<'a> {
     pub inflow_ratio: f64,
     /// The inflow model at Ω = 0, the same at every airspeed.
     at_rest: OnceLock<Result<InflowModel, String>>,
+    /// The blocks at unit speed where the flow's shape is fixed.
+    units: UnitModels,
 }
+
+/// How the blocks of [`state_space`] grow with the speeds (U and V_ref
+/// together): the apparent mass as U⁰, the damping as U, the stiffness and
+/// the inflow's lift (U V_ref) as U², the forcing of the inflow by the
+/// displacements and by the inflow itself (U²/V_ref², U V_ref/V_ref²) as U⁰,
+/// by the velocities (U/V_ref²) and the inflow mass (R/V_ref) as U⁻¹.
+const DEGREES: Homogeneity = Homogeneity {
+    m: 0,
+    c: 1,
+    k: 2,
+    d: 2,
+    mz: 0,
+    cz: -1,
+    kz: 0,
+    ez: -1,
+    gz: 0,
+};
 
 impl<'a> InflowTheory<'a> {
     pub fn new(model: &'a Model<'a>, kind: InflowKind, inflow_ratio: f64) -> Self {
@@ -215,6 +235,7 @@ impl<'a> InflowTheory<'a> {
             kind,
             inflow_ratio,
             at_rest: OnceLock::new(),
+            units: UnitModels::default(),
         }
     }
 
@@ -228,6 +249,22 @@ impl<'a> InflowTheory<'a> {
 
 impl StateSpaceAero for InflowTheory<'_> {
     fn model(&self, structure: &Structure, at: &Operating) -> Result<StateSpace, AnalysisError> {
+        let cached = self.units.model(structure, at, |empty, unit| {
+            Ok(UnitModel {
+                blocks: self.assemble(empty, unit)?,
+                degrees: DEGREES,
+            })
+        })?;
+        match cached {
+            Some(model) => Ok(model),
+            None => self.assemble(structure, at),
+        }
+    }
+}
+
+impl InflowTheory<'_> {
+    /// The model assembled block by block.
+    fn assemble(&self, structure: &Structure, at: &Operating) -> Result<StateSpace, AnalysisError> {
         let span = &self.model.case.span;
         let on_rotor;
         let (reference_speed, model) = if at.rotor_speed == 0.0 {

@@ -22,6 +22,7 @@
 //! generated function (group `lifting_line` of the generator's `integrands`,
 //! where the weights and signs below are defined).
 
+use super::state_space::{Homogeneity, UnitModel, UnitModels};
 use super::{StateSpace, StateSpaceAero};
 use crate::basis::{Basis, BlockFn, Integrator};
 use crate::error::AnalysisError;
@@ -219,18 +220,56 @@ pub fn state_space(
 pub struct FiniteStateTheory<'a> {
     pub model: &'a Model<'a>,
     pub states: SectionStates,
+    /// The blocks at unit speed where the flow's shape is fixed.
+    units: UnitModels,
 }
 
-impl StateSpaceAero for FiniteStateTheory<'_> {
-    fn model(&self, structure: &Structure, at: &Operating) -> Result<StateSpace, AnalysisError> {
+/// How the blocks of [`state_space`] grow with the airspeed: the apparent
+/// mass, E and the acceleration coupling as U⁰, the damping, the lag
+/// coupling, F (U/b) and the velocity coupling as U, the stiffness as U².
+const DEGREES: Homogeneity = Homogeneity {
+    m: 0,
+    c: 1,
+    k: 2,
+    d: 1,
+    mz: 0,
+    cz: 1,
+    kz: 0,
+    ez: 0,
+    gz: 1,
+};
+
+impl<'a> FiniteStateTheory<'a> {
+    pub fn new(model: &'a Model<'a>, states: SectionStates) -> Self {
+        FiniteStateTheory {
+            model,
+            states,
+            units: UnitModels::default(),
+        }
+    }
+
+    /// The model assembled block by block.
+    fn assemble(&self, structure: &Structure, at: &Operating) -> StateSpace {
         let m = self.model;
-        Ok(state_space(
+        state_space(
             structure,
             &m.integrator,
             m.case.air_density,
             at.speed_field(&m.case.span),
             &self.states,
             m.basis.nt,
-        ))
+        )
+    }
+}
+
+impl StateSpaceAero for FiniteStateTheory<'_> {
+    fn model(&self, structure: &Structure, at: &Operating) -> Result<StateSpace, AnalysisError> {
+        let cached = self.units.model(structure, at, |empty, unit| {
+            Ok(UnitModel {
+                blocks: self.assemble(empty, unit),
+                degrees: DEGREES,
+            })
+        })?;
+        Ok(cached.unwrap_or_else(|| self.assemble(structure, at)))
     }
 }

@@ -6,9 +6,13 @@
 //! x = [q, q̇, z] and q̈ eliminated from the second line,
 //!   A = [ 0 I 0 ; −M⁻¹K −M⁻¹C −M⁻¹D ; E_z⁻¹(M_z M⁻¹K − K_z)  E_z⁻¹(M_z M⁻¹C − C_z)  E_z⁻¹(M_z M⁻¹D − G_z) ].
 
+use crate::basis::Basis;
 use crate::error::AnalysisError;
 use crate::linalg;
+use crate::operating::Operating;
+use crate::structure::Structure;
 use faer::Mat;
+use std::sync::OnceLock;
 
 /// A state-space aeroelastic model at one flight condition.
 #[derive(Clone, Debug)]
@@ -95,5 +99,290 @@ impl StateSpace {
         })?;
         let dz = linalg::product(self.d.as_ref(), z.as_ref());
         Ok(Mat::from_fn(n, n, |i, j| self.k[(i, j)] - dz[(i, j)]))
+    }
+}
+
+/// The powers of a speed scale s by which the blocks of a theory's model grow
+/// (besides the structure's own M and K, which do not): the blocks are
+/// homogeneous in the airspeeds (U(x) = s·Ū(x), V_ref = s·V̄_ref) wherever
+/// the flow's shape is fixed — a wing (s = U∞), a rotor without forward
+/// speed (s = Ω).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Homogeneity {
+    pub m: i32,
+    pub c: i32,
+    pub k: i32,
+    pub d: i32,
+    pub mz: i32,
+    pub cz: i32,
+    pub kz: i32,
+    pub ez: i32,
+    pub gz: i32,
+}
+
+/// A theory's aerodynamic blocks at unit speed scale (structure left out),
+/// from which its model at any scale follows by [`Homogeneity`].
+#[derive(Clone, Debug)]
+pub(crate) struct UnitModel {
+    pub blocks: StateSpace,
+    pub degrees: Homogeneity,
+}
+
+impl UnitModel {
+    /// The model at speed scale `s` on `structure` (whose M and K are added).
+    pub fn at(&self, structure: &Structure, s: f64) -> StateSpace {
+        let b = &self.blocks;
+        let h = &self.degrees;
+        let scaled = |x: &Mat<f64>, p: i32| {
+            let f = s.powi(p);
+            Mat::<f64>::from_fn(x.nrows(), x.ncols(), |i, j| f * x[(i, j)])
+        };
+        let plus = |base: &Mat<f64>, x: &Mat<f64>, p: i32| {
+            let f = s.powi(p);
+            Mat::<f64>::from_fn(x.nrows(), x.ncols(), |i, j| base[(i, j)] + f * x[(i, j)])
+        };
+        StateSpace {
+            m: plus(&structure.mass, &b.m, h.m),
+            c: scaled(&b.c, h.c),
+            k: plus(&structure.stiffness, &b.k, h.k),
+            d: scaled(&b.d, h.d),
+            mz: scaled(&b.mz, h.mz),
+            cz: scaled(&b.cz, h.cz),
+            kz: scaled(&b.kz, h.kz),
+            ez: scaled(&b.ez, h.ez),
+            gz: scaled(&b.gz, h.gz),
+        }
+    }
+}
+
+/// Where the flow's shape along the span is fixed, the operating point at
+/// unit speed scale and the scale s: a wing or a parked blade (s = U∞), a
+/// rotor without forward speed (s = Ω). `None` otherwise (a rotor in forward
+/// flight, whose flow changes shape with Ω).
+pub(crate) fn speed_scale(at: &Operating) -> Option<(Operating, f64)> {
+    if at.rotor_speed == 0.0 && at.forward_speed > 0.0 {
+        Some((
+            Operating {
+                forward_speed: 1.0,
+                ..*at
+            },
+            at.forward_speed,
+        ))
+    } else if at.forward_speed == 0.0 && at.rotor_speed > 0.0 {
+        Some((
+            Operating {
+                rotor_speed: 1.0,
+                ..*at
+            },
+            at.rotor_speed,
+        ))
+    } else {
+        None
+    }
+}
+
+/// A theory's unit models ([`UnitModel`]), assembled on first use, keyed on
+/// the unit operating point of [`speed_scale`] and the structure's basis
+/// (a wing sweep and a rotor sweep: two entries).
+#[derive(Debug, Default)]
+pub(crate) struct UnitModels {
+    cells: [OnceLock<(Operating, Basis, UnitModel)>; 2],
+}
+
+impl UnitModels {
+    /// The model at `at` on `structure` from the cached unit model (assembled
+    /// by `unit` on the unit operating point and an empty structure on first
+    /// use); `None` where the flow has no fixed shape or the cache holds
+    /// another unit point or basis (the caller assembles directly).
+    pub fn model(
+        &self,
+        structure: &Structure,
+        at: &Operating,
+        unit: impl FnOnce(&Structure, &Operating) -> Result<UnitModel, AnalysisError>,
+    ) -> Result<Option<StateSpace>, AnalysisError> {
+        let Some((unit_at, s)) = speed_scale(at) else {
+            return Ok(None);
+        };
+        let cell = &self.cells[usize::from(at.rotor_speed != 0.0)];
+        let cached = match cell.get() {
+            Some(c) => c,
+            None => {
+                let n = structure.basis.size();
+                let empty = Structure {
+                    basis: structure.basis,
+                    mass: Mat::zeros(n, n),
+                    stiffness: Mat::zeros(n, n),
+                };
+                let u = unit(&empty, &unit_at)?;
+                cell.get_or_init(|| (unit_at, structure.basis, u))
+            }
+        };
+        Ok((cached.0 == unit_at && cached.1 == structure.basis).then(|| cached.2.at(structure, s)))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::aero::dynamic_inflow::{InflowKind, InflowTheory};
+    use crate::aero::finite_state::FiniteStateTheory;
+    use crate::aero::{peters_2d, wagner, StateSpace, StateSpaceAero};
+    use crate::case::{self, PetersHeStates};
+    use crate::model::Model;
+    use crate::operating::Operating;
+    use faer::Mat;
+    use std::path::Path;
+
+    fn worst(a: &StateSpace, b: &StateSpace) -> f64 {
+        let pairs: [(&Mat<f64>, &Mat<f64>); 9] = [
+            (&a.m, &b.m),
+            (&a.c, &b.c),
+            (&a.k, &b.k),
+            (&a.d, &b.d),
+            (&a.mz, &b.mz),
+            (&a.cz, &b.cz),
+            (&a.kz, &b.kz),
+            (&a.ez, &b.ez),
+            (&a.gz, &b.gz),
+        ];
+        let mut worst = 0.0_f64;
+        for (x, y) in pairs {
+            assert_eq!((x.nrows(), x.ncols()), (y.nrows(), y.ncols()));
+            let big = (0..x.ncols())
+                .flat_map(|j| (0..x.nrows()).map(move |i| y[(i, j)].abs()))
+                .fold(0.0, f64::max);
+            for j in 0..x.ncols() {
+                for i in 0..x.nrows() {
+                    let d = (x[(i, j)] - y[(i, j)]).abs();
+                    if d > 0.0 {
+                        worst = worst.max(d / big);
+                    }
+                }
+            }
+        }
+        worst
+    }
+
+    /// The models scaled from the unit blocks are the models assembled block
+    /// by block, on a wing and on a rotor, for every state-space theory; a
+    /// rotor in forward flight is assembled directly.
+    #[test]
+    fn scaled_models_are_the_assembled_ones() {
+        for (file, points) in [
+            (
+                "goland.toml",
+                [Operating::wing(60.0), Operating::wing(171.3)],
+            ),
+            (
+                "couch.toml",
+                [Operating::rotor(17.0, 0.0), Operating::rotor(29.5, 0.0)],
+            ),
+            (
+                "couch.toml",
+                [Operating::rotor(17.0, 5.0), Operating::rotor(29.5, 0.0)],
+            ),
+        ] {
+            let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("../cases")
+                .join(file);
+            let case = case::load(&path, &[]).expect("the shipped case loads");
+            let model = Model::new(&case).expect("well conditioned");
+            let theories: Vec<(&str, Box<dyn StateSpaceAero>)> = vec![
+                (
+                    "wagner",
+                    Box::new(FiniteStateTheory::new(&model, wagner::jones_states(None))),
+                ),
+                (
+                    "peters-2d",
+                    Box::new(FiniteStateTheory::new(
+                        &model,
+                        peters_2d::section_states(4).unwrap(),
+                    )),
+                ),
+                (
+                    "pitt-peters",
+                    Box::new(InflowTheory::new(&model, InflowKind::PittPeters, 0.02)),
+                ),
+                (
+                    "peters-he",
+                    Box::new(InflowTheory::new(
+                        &model,
+                        InflowKind::PetersHe(PetersHeStates::Total(10)),
+                        0.0,
+                    )),
+                ),
+            ];
+            for (name, theory) in &theories {
+                for at in &points {
+                    let structure = model.structure(at.rotor_speed);
+                    let scaled = theory.model(&structure, at).unwrap();
+                    let again = theory.model(&structure, at).unwrap();
+                    assert_eq!(worst(&scaled, &again), 0.0);
+                    let direct = direct(name, &model, at, &structure);
+                    let w = worst(&scaled, &direct);
+                    eprintln!("{file} {name} {at:?}: worst relative difference {w:.2e}");
+                    assert!(w < 1e-13, "{file} {name} {at:?}: {w:.2e}");
+                }
+            }
+        }
+    }
+
+    /// The model of theory `name` assembled block by block.
+    fn direct(
+        name: &str,
+        model: &Model,
+        at: &Operating,
+        structure: &crate::structure::Structure,
+    ) -> StateSpace {
+        use crate::aero::dynamic_inflow::{self, blade_flow, Frozen, INFLOW_BLADES};
+        use crate::aero::{finite_state, inflow};
+        let case = model.case;
+        let span = &case.span;
+        match name {
+            "wagner" | "peters-2d" => {
+                let states = if name == "wagner" {
+                    wagner::jones_states(None)
+                } else {
+                    peters_2d::section_states(4).unwrap()
+                };
+                finite_state::state_space(
+                    structure,
+                    &model.integrator,
+                    case.air_density,
+                    at.speed_field(span),
+                    &states,
+                    model.basis.nt,
+                )
+            }
+            _ => {
+                let (flow, vref) = if at.rotor_speed == 0.0 {
+                    (inflow::Flow::fixed_wing(), at.forward_speed)
+                } else {
+                    let lambda = if name == "pitt-peters" { 0.02 } else { 0.0 };
+                    (
+                        blade_flow(at.rotor_speed, at.forward_speed, span.tip, lambda),
+                        at.rotor_speed * span.tip,
+                    )
+                };
+                let inflow = if name == "pitt-peters" {
+                    inflow::pitt_peters(&flow, INFLOW_BLADES)
+                } else {
+                    inflow::peters_he_selected(PetersHeStates::Total(10), &flow, INFLOW_BLADES)
+                }
+                .unwrap();
+                let frozen = Frozen {
+                    speed: at.speed_field(span),
+                    reference_speed: vref,
+                    radius: span.tip,
+                    azimuth: at.azimuth,
+                };
+                dynamic_inflow::state_space(
+                    structure,
+                    &model.integrator,
+                    case.air_density,
+                    &frozen,
+                    &inflow,
+                )
+            }
+        }
     }
 }
