@@ -35,50 +35,45 @@ impl StateSpace {
         let nz = self.ez.nrows();
         let singular =
             |what: &str, e: linalg::LinalgError| AnalysisError(format!("{what} is singular ({e})"));
-        let minv = |b: &Mat<f64>| {
-            linalg::solve_real(self.m.as_ref(), b.as_ref())
-                .map_err(|e| singular("the mass matrix", e))
-        };
-        let mk = minv(&self.k)?;
-        let mc = minv(&self.c)?;
-        let md = if nz > 0 {
-            minv(&self.d)?
-        } else {
-            Mat::zeros(n, 0)
-        };
+        // M⁻¹[K C D] with one factorisation.
+        let kcd = Mat::<f64>::from_fn(n, 2 * n + nz, |i, j| {
+            if j < n {
+                self.k[(i, j)]
+            } else if j < 2 * n {
+                self.c[(i, j - n)]
+            } else {
+                self.d[(i, j - 2 * n)]
+            }
+        });
+        let mkcd = linalg::solve_real(self.m.as_ref(), kcd.as_ref())
+            .map_err(|e| singular("the mass matrix", e))?;
         let mut a = Mat::<f64>::zeros(2 * n + nz, 2 * n + nz);
         for i in 0..n {
             a[(i, n + i)] = 1.0;
-            for j in 0..n {
-                a[(n + i, j)] = -mk[(i, j)];
-                a[(n + i, n + j)] = -mc[(i, j)];
-            }
-            for j in 0..nz {
-                a[(n + i, 2 * n + j)] = -md[(i, j)];
+        }
+        for j in 0..2 * n + nz {
+            for i in 0..n {
+                a[(n + i, j)] = -mkcd[(i, j)];
             }
         }
         if nz > 0 {
-            let diff = |x: &Mat<f64>, y: &Mat<f64>| {
-                let p = linalg::product(self.mz.as_ref(), x.as_ref());
-                Mat::<f64>::from_fn(nz, x.ncols(), |i, j| p[(i, j)] - y[(i, j)])
-            };
-            let (rk, rc, rd) = (
-                diff(&mk, &self.kz),
-                diff(&mc, &self.cz),
-                diff(&md, &self.gz),
-            );
-            let ez = |b: &Mat<f64>| {
-                linalg::solve_real(self.ez.as_ref(), b.as_ref())
-                    .map_err(|e| singular("the aerodynamic-state matrix E_z", e))
-            };
-            let (zk, zc, zd) = (ez(&rk)?, ez(&rc)?, ez(&rd)?);
-            for i in 0..nz {
-                for j in 0..n {
-                    a[(2 * n + i, j)] = zk[(i, j)];
-                    a[(2 * n + i, n + j)] = zc[(i, j)];
-                }
-                for j in 0..nz {
-                    a[(2 * n + i, 2 * n + j)] = zd[(i, j)];
+            // E_z⁻¹(M_z M⁻¹[K C D] − [K_z C_z G_z]), again one factorisation.
+            let p = linalg::product(self.mz.as_ref(), mkcd.as_ref());
+            let rhs = Mat::<f64>::from_fn(nz, 2 * n + nz, |i, j| {
+                let y = if j < n {
+                    self.kz[(i, j)]
+                } else if j < 2 * n {
+                    self.cz[(i, j - n)]
+                } else {
+                    self.gz[(i, j - 2 * n)]
+                };
+                p[(i, j)] - y
+            });
+            let z = linalg::solve_real(self.ez.as_ref(), rhs.as_ref())
+                .map_err(|e| singular("the aerodynamic-state matrix E_z", e))?;
+            for j in 0..2 * n + nz {
+                for i in 0..nz {
+                    a[(2 * n + i, j)] = z[(i, j)];
                 }
             }
         }
@@ -186,14 +181,15 @@ pub(crate) fn speed_scale(at: &Operating) -> Option<(Operating, f64)> {
 /// (a wing sweep and a rotor sweep: two entries).
 #[derive(Debug, Default)]
 pub(crate) struct UnitModels {
-    cells: [OnceLock<(Operating, Basis, UnitModel)>; 2],
+    cells: [OnceLock<Result<(Operating, Basis, UnitModel), AnalysisError>>; 2],
 }
 
 impl UnitModels {
     /// The model at `at` on `structure` from the cached unit model (assembled
     /// by `unit` on the unit operating point and an empty structure on first
-    /// use); `None` where the flow has no fixed shape or the cache holds
-    /// another unit point or basis (the caller assembles directly).
+    /// use, once: other threads wait for it); `None` where the flow has no
+    /// fixed shape or the cache holds another unit point or basis (the caller
+    /// assembles directly).
     pub fn model(
         &self,
         structure: &Structure,
@@ -204,20 +200,20 @@ impl UnitModels {
             return Ok(None);
         };
         let cell = &self.cells[usize::from(at.rotor_speed != 0.0)];
-        let cached = match cell.get() {
-            Some(c) => c,
-            None => {
-                let n = structure.basis.size();
-                let empty = Structure {
-                    basis: structure.basis,
-                    mass: Mat::zeros(n, n),
-                    stiffness: Mat::zeros(n, n),
-                };
-                let u = unit(&empty, &unit_at)?;
-                cell.get_or_init(|| (unit_at, structure.basis, u))
-            }
+        let cached = cell.get_or_init(|| {
+            let n = structure.basis.size();
+            let empty = Structure {
+                basis: structure.basis,
+                mass: Mat::zeros(n, n),
+                stiffness: Mat::zeros(n, n),
+            };
+            Ok((unit_at, structure.basis, unit(&empty, &unit_at)?))
+        });
+        let (key, basis, model) = match cached {
+            Ok(c) => c,
+            Err(e) => return Err(e.clone()),
         };
-        Ok((cached.0 == unit_at && cached.1 == structure.basis).then(|| cached.2.at(structure, s)))
+        Ok((*key == unit_at && *basis == structure.basis).then(|| model.at(structure, s)))
     }
 }
 

@@ -1,6 +1,6 @@
 //! Diagonal balancing of a non-symmetric matrix before its eigensolve.
 
-use super::{all_finite, norm2_fast, Scalar};
+use super::{all_finite, norm2, Scalar, SAFE_SUM_OF_SQUARES};
 use faer::Mat;
 
 /// Balances a square matrix in place: `A ← D⁻¹ A D` with `D` diagonal, made of
@@ -30,15 +30,13 @@ pub fn balance<T: Scalar>(a: &mut Mat<T>) -> Vec<f64> {
     let sfmax1 = 1.0 / sfmin1;
     let sfmin2 = sfmin1 * RADIX;
     let sfmax2 = 1.0 / sfmin2;
+    // The transpose, kept equal to Aᵀ, gives the rows as contiguous columns.
+    let mut t = a.transpose().to_owned();
     for _ in 0..MAX_SWEEPS {
         let mut changed = false;
         for i in 0..n {
-            let col = (0..n).filter(|&j| j != i).map(|j| a[(j, i)]);
-            let row = (0..n).filter(|&j| j != i).map(|j| a[(i, j)]);
-            let mut c = norm2_fast(col);
-            let mut r = norm2_fast(row);
-            let mut ca = (0..n).map(|j| a[(j, i)].modulus()).fold(0.0, f64::max);
-            let mut ra = (0..n).map(|j| a[(i, j)].modulus()).fold(0.0, f64::max);
+            let (mut c, mut ca) = norms(a.col_as_slice(i), i);
+            let (mut r, mut ra) = norms(t.col_as_slice(i), i);
             if c == 0.0 || r == 0.0 {
                 continue;
             }
@@ -73,11 +71,19 @@ pub fn balance<T: Scalar>(a: &mut Mat<T>) -> Vec<f64> {
             }
             scale[i] *= f;
             changed = true;
+            // Row i, then column i (the diagonal entry both ways), in A and
+            // in its transpose alike.
             for j in 0..n {
                 a[(i, j)] = a[(i, j)].scaled(1.0 / f);
             }
+            for v in t.col_as_slice_mut(i) {
+                *v = v.scaled(1.0 / f);
+            }
+            for v in a.col_as_slice_mut(i) {
+                *v = v.scaled(f);
+            }
             for j in 0..n {
-                a[(j, i)] = a[(j, i)].scaled(f);
+                t[(i, j)] = t[(i, j)].scaled(f);
             }
         }
         if !changed {
@@ -85,6 +91,50 @@ pub fn balance<T: Scalar>(a: &mut Mat<T>) -> Vec<f64> {
         }
     }
     scale
+}
+
+/// The 2-norm of `x` without entry `skip`, and the largest modulus of all,
+/// in one pass (the norm rescaled by [`norm2`] where the plain sum of
+/// squares is unsafe).
+fn norms<T: Scalar>(x: &[T], skip: usize) -> (f64, f64) {
+    let (sum_a, big_a) = sum_and_max(&x[..skip]);
+    let (sum_b, big_b) = sum_and_max(&x[skip + 1..]);
+    let sum = sum_a + sum_b;
+    let big = big_a.max(big_b).max(x[skip].modulus());
+    let norm = if sum.is_finite() && sum > SAFE_SUM_OF_SQUARES {
+        sum.sqrt()
+    } else {
+        let others = x.iter().enumerate().filter(|&(j, _)| j != skip);
+        norm2(others.map(|(_, v)| v.modulus()))
+    };
+    (norm, big)
+}
+
+/// Σ|xⱼ|² and max |xⱼ| of finite entries, four lanes at a time.
+fn sum_and_max<T: Scalar>(x: &[T]) -> (f64, f64) {
+    let mut sum = [0.0; 4];
+    let mut big = [0.0_f64; 4];
+    let mut chunks = x.chunks_exact(4);
+    for c in &mut chunks {
+        for k in 0..4 {
+            let m = c[k].modulus();
+            sum[k] += c[k].abs2();
+            if m > big[k] {
+                big[k] = m;
+            }
+        }
+    }
+    for (k, v) in chunks.remainder().iter().enumerate() {
+        let m = v.modulus();
+        sum[k] += v.abs2();
+        if m > big[k] {
+            big[k] = m;
+        }
+    }
+    (
+        (sum[0] + sum[1]) + (sum[2] + sum[3]),
+        big[0].max(big[1]).max(big[2].max(big[3])),
+    )
 }
 
 #[cfg(test)]
