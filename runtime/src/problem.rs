@@ -84,6 +84,24 @@ pub struct FlutterProblem<'a> {
     pub reference_half_chord: f64,
     /// The structure where Ω is the same at every sweep point.
     fixed: Option<Structure>,
+    /// The structure at Ω = 1 and 2 rad/s where Ω is swept (see [`rotating`]).
+    rotating: std::sync::OnceLock<(Structure, Structure)>,
+}
+
+/// The structure at Ω ≠ 0 from those at Ω = 1 and 2: M and K are affine in
+/// Ω² there (the centrifugal terms), S(Ω) = S(1) + (Ω² − 1)(S(2) − S(1))/3.
+fn rotating(s: &(Structure, Structure), omega: f64) -> Structure {
+    let f = (omega * omega - 1.0) / 3.0;
+    let mix = |a: &Mat<f64>, b: &Mat<f64>| {
+        Mat::from_fn(a.nrows(), a.ncols(), |i, j| {
+            a[(i, j)] + f * (b[(i, j)] - a[(i, j)])
+        })
+    };
+    Structure {
+        basis: s.0.basis,
+        mass: mix(&s.0.mass, &s.1.mass),
+        stiffness: mix(&s.0.stiffness, &s.1.stiffness),
+    }
 }
 
 /// The one factory: a method's theory and solver for a structure.
@@ -154,6 +172,7 @@ impl<'a> FlutterProblem<'a> {
             start: StartModes::from_modes(&[], 0),
             reference_half_chord: reference_half_chord(model),
             fixed,
+            rotating: std::sync::OnceLock::new(),
         };
         let first = problem.schedule.at(problem.settings.from);
         problem.start =
@@ -247,7 +266,12 @@ impl Plant for FlutterProblem<'_> {
     fn structure(&self, at: &Operating) -> Cow<'_, Structure> {
         match &self.fixed {
             Some(s) => Cow::Borrowed(s),
-            None => Cow::Owned(self.model.structure(at.rotor_speed)),
+            None if at.rotor_speed == 0.0 => Cow::Owned(self.model.structure(0.0)),
+            None => Cow::Owned(rotating(
+                self.rotating
+                    .get_or_init(|| (self.model.structure(1.0), self.model.structure(2.0))),
+                at.rotor_speed,
+            )),
         }
     }
 
