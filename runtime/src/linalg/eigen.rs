@@ -180,7 +180,12 @@ fn finish_real(
             check(res, y_norm)?;
             // As `normalize_column`; the conjugate column is the conjugate.
             let y = |i: usize| c64::new(p[i], q[i]);
-            let (big, at) = largest(n, |i| y(i).modulus() * scale[i])?;
+            // Compared squared (no hypot per entry) unless that over- or
+            // underflows.
+            let (big, at) = match largest(n, |i| y(i).abs2() * (scale[i] * scale[i])) {
+                Ok((big2, at)) if big2 > SAFE_SQUARE => (big2.sqrt(), at),
+                _ => largest(n, |i| y(i).modulus() * scale[i])?,
+            };
             for i in 0..n {
                 x[(i, j)] = y(i).scaled(scale[i] / big);
             }
@@ -200,6 +205,9 @@ fn finish_real(
     }
     Ok(Eigen { values, vectors: x })
 }
+
+/// Squares above this lost no accuracy to underflow.
+const SAFE_SQUARE: f64 = 1e-250;
 
 /// The largest of `m(0..n)` and where it is (the first such), refused if it
 /// is zero or not finite.
