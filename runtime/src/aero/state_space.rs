@@ -176,12 +176,15 @@ pub(crate) fn speed_scale(at: &Operating) -> Option<(Operating, f64)> {
     }
 }
 
+/// A unit model with the unit operating point and basis it was assembled on.
+type Keyed = (Operating, Basis, UnitModel);
+
 /// A theory's unit models ([`UnitModel`]), assembled on first use, keyed on
 /// the unit operating point of [`speed_scale`] and the structure's basis
 /// (a wing sweep and a rotor sweep: two entries).
 #[derive(Debug, Default)]
 pub(crate) struct UnitModels {
-    cells: [OnceLock<Result<(Operating, Basis, UnitModel), AnalysisError>>; 2],
+    cells: [OnceLock<Result<Keyed, AnalysisError>>; 2],
 }
 
 impl UnitModels {
