@@ -321,3 +321,43 @@ fn geomspace(a: f64, b: f64, n: usize) -> Vec<f64> {
         .map(|i| (la + (lb - la) * i as f64 / (n.max(2) - 1) as f64).exp())
         .collect()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::FlutterProblem;
+    use crate::case::{self, FlutterSettings};
+    use crate::model::Model;
+    use crate::operating::Operating;
+    use crate::solver::Plant;
+    use std::path::Path;
+
+    /// A rotor sweep's structure (from the structures at Ω = 1 and 2) is the
+    /// one assembled at Ω.
+    #[test]
+    fn rotor_sweep_structure_is_the_assembled_one() {
+        for file in ["couch.toml", "nrel-5mw.toml"] {
+            let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("../cases")
+                .join(file);
+            let case = case::load(&path, &[]).expect("the shipped case loads");
+            let model = Model::new(&case).expect("well conditioned");
+            let settings = FlutterSettings::of(&case).expect("valid");
+            let problem = FlutterProblem::new(&model, settings).expect("a problem");
+            for omega in [0.0, 0.7, 1.3, 15.7, 31.4] {
+                let got = problem.structure(&Operating::rotor(omega, 0.0));
+                let want = model.structure(omega);
+                for (x, y) in [(&got.mass, &want.mass), (&got.stiffness, &want.stiffness)] {
+                    let big = (0..y.ncols())
+                        .flat_map(|j| (0..y.nrows()).map(move |i| y[(i, j)].abs()))
+                        .fold(0.0, f64::max);
+                    for j in 0..y.ncols() {
+                        for i in 0..y.nrows() {
+                            let d = (x[(i, j)] - y[(i, j)]).abs() / big;
+                            assert!(d < 1e-13, "{file} Ω = {omega}: {d:.2e}");
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
