@@ -84,6 +84,24 @@ pub struct FlutterProblem<'a> {
     fixed: Option<Structure>,
     /// The modal basis of `expansion.modes`.
     modal: Option<ModalBasis>,
+    /// The structure at Ω = 1 and 2 rad/s where Ω is swept (see [`rotating`]).
+    rotating: std::sync::OnceLock<(Structure, Structure)>,
+}
+
+/// The structure at Ω ≠ 0 from those at Ω = 1 and 2: M and K are affine in
+/// Ω² there (the centrifugal terms), S(Ω) = S(1) + (Ω² − 1)(S(2) − S(1))/3.
+fn rotating(s: &(Structure, Structure), omega: f64) -> Structure {
+    let f = (omega * omega - 1.0) / 3.0;
+    let mix = |a: &Mat<f64>, b: &Mat<f64>| {
+        Mat::from_fn(a.nrows(), a.ncols(), |i, j| {
+            a[(i, j)] + f * (b[(i, j)] - a[(i, j)])
+        })
+    };
+    Structure {
+        basis: s.0.basis,
+        mass: mix(&s.0.mass, &s.1.mass),
+        stiffness: mix(&s.0.stiffness, &s.1.stiffness),
+    }
 }
 
 /// The one factory: a method's theory and solver for a structure.
@@ -97,7 +115,7 @@ fn method<'a>(
         Kind::Rotor { blades, .. } => (case.span.tip, blades, true),
     };
     let harmonic = |d| Theory::Harmonic(Box::new(StripTheory::new(model, d)));
-    let finite_state = |states| Theory::StateSpace(Box::new(FiniteStateTheory { model, states }));
+    let finite_state = |states| Theory::StateSpace(Box::new(FiniteStateTheory::new(model, states)));
     let inflow = |kind, inflow_ratio| {
         Theory::StateSpace(Box::new(InflowTheory::new(model, kind, inflow_ratio)))
     };
@@ -180,6 +198,7 @@ impl<'a> FlutterProblem<'a> {
             reference_half_chord: reference_half_chord(model),
             fixed,
             modal,
+            rotating: std::sync::OnceLock::new(),
         })
     }
 
@@ -267,13 +286,19 @@ impl Plant for FlutterProblem<'_> {
     }
 
     fn structure(&self, at: &Operating) -> Cow<'_, Structure> {
-        match (&self.fixed, &self.modal) {
-            (Some(s), _) => Cow::Borrowed(s),
-            (None, None) => Cow::Owned(self.model.structure(at.rotor_speed)),
-            (None, Some(basis)) => {
-                Cow::Owned(basis.structure(&self.model.structure(at.rotor_speed)))
-            }
-        }
+        let full = match &self.fixed {
+            Some(s) => return Cow::Borrowed(s),
+            None if at.rotor_speed == 0.0 => self.model.structure(0.0),
+            None => rotating(
+                self.rotating
+                    .get_or_init(|| (self.model.structure(1.0), self.model.structure(2.0))),
+                at.rotor_speed,
+            ),
+        };
+        Cow::Owned(match &self.modal {
+            Some(basis) => basis.structure(&full),
+            None => full,
+        })
     }
 
     fn start(&self) -> &StartModes {
@@ -325,4 +350,44 @@ fn geomspace(a: f64, b: f64, n: usize) -> Vec<f64> {
     (0..n)
         .map(|i| (la + (lb - la) * i as f64 / (n.max(2) - 1) as f64).exp())
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::FlutterProblem;
+    use crate::case::{self, FlutterSettings};
+    use crate::model::Model;
+    use crate::operating::Operating;
+    use crate::solver::Plant;
+    use std::path::Path;
+
+    /// A rotor sweep's structure (from the structures at Ω = 1 and 2) is the
+    /// one assembled at Ω.
+    #[test]
+    fn rotor_sweep_structure_is_the_assembled_one() {
+        for file in ["couch.toml", "nrel-5mw.toml"] {
+            let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("../cases")
+                .join(file);
+            let case = case::load(&path, &[]).expect("the shipped case loads");
+            let model = Model::new(&case).expect("well conditioned");
+            let settings = FlutterSettings::of(&case).expect("valid");
+            let problem = FlutterProblem::new(&model, settings).expect("a problem");
+            for omega in [0.0, 0.7, 1.3, 15.7, 31.4] {
+                let got = problem.structure(&Operating::rotor(omega, 0.0));
+                let want = model.structure(omega);
+                for (x, y) in [(&got.mass, &want.mass), (&got.stiffness, &want.stiffness)] {
+                    let big = (0..y.ncols())
+                        .flat_map(|j| (0..y.nrows()).map(move |i| y[(i, j)].abs()))
+                        .fold(0.0, f64::max);
+                    for j in 0..y.ncols() {
+                        for i in 0..y.nrows() {
+                            let d = (x[(i, j)] - y[(i, j)]).abs() / big;
+                            assert!(d < 1e-13, "{file} Ω = {omega}: {d:.2e}");
+                        }
+                    }
+                }
+            }
+        }
+    }
 }

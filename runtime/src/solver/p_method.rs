@@ -59,7 +59,13 @@ impl RootSolver for PMethod<'_> {
         _hint: Option<&[Option<Root>]>,
     ) -> Result<Vec<Root>, AnalysisError> {
         let at = self.plant.operating(parameter);
-        let model = self.aero.model(&self.plant.structure(&at), &at)?;
+        let structure = self.plant.structure(&at);
+        let mut model = self.aero.model(&structure, &at)?;
+        // Structural damping: each natural mode's viscous equivalent g ω_j.
+        let g = self.plant.structural_damping();
+        if g > 0.0 {
+            model.c = &model.c + structure.modal_damping(g)?;
+        }
         let mut roots = state_roots(&model.system_matrix()?, model.m.nrows(), parameter)?;
         self.plant.place(&at, &mut roots);
         Ok(roots)
