@@ -6,7 +6,8 @@
 //! A wing is a blade at Ω = 0: an airspeed sweep is a sweep of U∞ at Ω = 0,
 //! a hover sweep one of Ω at U∞ = `analysis.forward_speed`, a forward-flight
 //! sweep one of U∞ at Ω0. The structure depends on Ω (eqs. 4-11..4-18): it
-//! is assembled once where Ω is fixed, at each point where Ω is swept.
+//! is assembled once where Ω is fixed, and where Ω is swept it is combined
+//! from the structures at Ω = 1 and 2 (M and K are affine in Ω²).
 
 use crate::aero::deficiency::Deficiency;
 use crate::aero::dynamic_inflow::{InflowKind, InflowTheory};
