@@ -75,6 +75,22 @@ pub(super) fn normalize_column(
     Ok(())
 }
 
+/// A checked square, finite copy of `a` to decompose, balanced if asked, with
+/// its size and the balancing scale (ones when not balanced).
+fn prepared<T: Scalar>(
+    a: MatRef<'_, T>,
+    balanced: bool,
+) -> Result<(usize, Mat<T>, Vec<f64>), LinalgError> {
+    let n = square_finite(a)?;
+    let mut b = a.to_owned();
+    let scale = if balanced {
+        balance(&mut b)
+    } else {
+        vec![1.0; n]
+    };
+    Ok((n, b, scale))
+}
+
 /// Eigenvalues and right eigenvectors of a real non-symmetric matrix
 /// (balanced first, see [`balance`]). Complex eigenvalues come in conjugate
 /// pairs, adjacent, with conjugate eigenvectors.
@@ -83,13 +99,7 @@ pub fn eig_real(a: MatRef<'_, f64>) -> Result<Eigen, LinalgError> {
 }
 
 fn eig_real_impl(a: MatRef<'_, f64>, balanced: bool) -> Result<Eigen, LinalgError> {
-    let n = square_finite(a)?;
-    let mut b = a.to_owned();
-    let scale = if balanced {
-        balance(&mut b)
-    } else {
-        vec![1.0; n]
-    };
+    let (n, b, scale) = prepared(a, balanced)?;
     let mut s_re = faer::diag::Diag::<f64>::zeros(n);
     let mut s_im = faer::diag::Diag::<f64>::zeros(n);
     let mut u = Mat::<f64>::zeros(n, n);
@@ -234,13 +244,7 @@ pub fn eig_complex(a: MatRef<'_, c64>) -> Result<Eigen, LinalgError> {
 }
 
 fn eig_complex_impl(a: MatRef<'_, c64>, balanced: bool) -> Result<Eigen, LinalgError> {
-    let n = square_finite(a)?;
-    let mut b = a.to_owned();
-    let scale = if balanced {
-        balance(&mut b)
-    } else {
-        vec![1.0; n]
-    };
+    let (n, b, scale) = prepared(a, balanced)?;
     let mut s = faer::diag::Diag::<c64>::zeros(n);
     let mut u = Mat::<c64>::zeros(n, n);
     let req = evd_scratch::<c64>(
