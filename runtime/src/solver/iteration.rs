@@ -4,7 +4,12 @@
 //! ω_root(ω) = ω.
 //!
 //! Each mode is first iterated from its root at the previous point
-//! (continuation; secant steps on ω_root(ω) − ω). Iterated one at a time, two
+//! (continuation; secant steps on ω_root(ω) − ω). Where the solver has a
+//! local form ([`LocalForm`]), each iterate is the eigenpair reached by
+//! Newton steps from the previous one ([`super::newton`]) instead of the
+//! tracker's choice among all roots of a full eigen solve; the converged
+//! roots stand only if the tracker, given them all, assigns each to its own
+//! mode, and otherwise the point falls back to full solves. Iterated one at a time, two
 //! modes can settle on the same root (and a third mode be lost) where roots
 //! come close; that is detected, and the point is then solved again root by
 //! root in frequency rank: the r-th oscillatory root's frequency ω_r(ω) is a
@@ -13,13 +18,14 @@
 //! give distinct roots. The tracker then assigns the roots to the modes
 //! jointly.
 
+use super::newton::Polynomial;
 use super::{Plant, Root, RootSolver, StartModes};
 use crate::aero::HarmonicAero;
 use crate::error::AnalysisError;
 use crate::operating::Operating;
 use crate::structure::Structure;
-use crate::tracking::Candidate;
-use faer::Mat;
+use crate::tracking::{match_roots, pair_cost, Candidate};
+use faer::{c64, Mat};
 
 /// A harmonic theory at one sweep point: the structure there and the
 /// operating point the aerodynamics are evaluated at.
@@ -36,12 +42,26 @@ pub struct HarmonicPoint<'a> {
 /// eigenproblem of one frequency-iterated method.
 pub type FrozenRoots = fn(&HarmonicPoint, f64, f64) -> Result<Vec<Root>, AnalysisError>;
 
+/// The eigenproblem of one frequency-iterated method at frozen ω in the form
+/// Newton steps on one eigenpair use ([`super::newton`]): the matrix
+/// polynomial T(s), and the map between a root and its eigenvalue s.
+#[derive(Clone, Copy)]
+pub struct LocalForm {
+    pub polynomial: fn(&HarmonicPoint, f64) -> Polynomial,
+    /// s of a root of frequency ω and damping g.
+    pub value: fn(f64, f64) -> c64,
+    /// The root of eigenvalue s with structural shape v at a sweep parameter.
+    pub root: fn(c64, Vec<c64>, f64) -> Root,
+}
+
 /// A frequency-iterated solver over a plant. The p-k and modified k methods
 /// differ only in their eigenproblem at frozen ω and their settings.
 pub struct Iterated<'a> {
     pub plant: &'a dyn Plant,
     pub aero: &'a dyn HarmonicAero,
     pub roots_at: FrozenRoots,
+    /// Newton steps on each mode's eigenpair where the method has them.
+    pub local: Option<LocalForm>,
     pub settings: Iteration,
 }
 
@@ -49,11 +69,19 @@ pub struct Iterated<'a> {
 struct AtPoint<'p, 'a> {
     point: &'p HarmonicPoint<'a>,
     roots_at: FrozenRoots,
+    local: Option<LocalForm>,
 }
 
 impl FrequencyDependent for AtPoint<'_, '_> {
     fn roots_at(&self, parameter: f64, omega: f64) -> Result<Vec<Root>, AnalysisError> {
         (self.roots_at)(self.point, parameter, omega)
+    }
+
+    fn local_root(&self, parameter: f64, omega: f64, start: &Candidate) -> Option<Root> {
+        let local = self.local?;
+        let s = (local.value)(start.frequency, start.damping);
+        let (s, shape) = (local.polynomial)(self.point, omega).eigenpair(s, &start.shape)?;
+        Some((local.root)(s, shape, parameter))
     }
 }
 
@@ -77,6 +105,7 @@ impl Iterated<'_> {
         let mut out = f(&AtPoint {
             point: &point,
             roots_at: self.roots_at,
+            local: self.local,
         })?;
         self.plant.place(&at, roots(&mut out));
         Ok(out)
@@ -117,6 +146,12 @@ impl RootSolver for Iterated<'_> {
 pub trait FrequencyDependent {
     /// All roots at `parameter` with the aerodynamics evaluated at ω.
     fn roots_at(&self, parameter: f64, omega: f64) -> Result<Vec<Root>, AnalysisError>;
+    /// The root at `parameter` with the aerodynamics evaluated at ω that
+    /// Newton steps reach from `start`; `None` without a local form or where
+    /// the steps do not settle.
+    fn local_root(&self, _parameter: f64, _omega: f64, _start: &Candidate) -> Option<Root> {
+        None
+    }
 }
 
 /// Convergence settings of the iteration.
@@ -132,6 +167,13 @@ pub struct Iteration {
 /// by rank: aerodynamics can move a mode above the first tracked ranks.
 const EXTRA_RANKS: usize = 2;
 
+/// A mode's converged root at a point, with its frequency rank among all
+/// roots there where a full solve gave it ([`rank_of`]).
+struct Settled {
+    root: Root,
+    rank: Option<usize>,
+}
+
 /// The roots at `parameter` that satisfy ω_root(ω) = ω, one per tracked mode
 /// where one converges, all distinct.
 pub fn iterate(
@@ -143,10 +185,36 @@ pub fn iterate(
 ) -> Result<Vec<Root>, AnalysisError> {
     let modes = start.shapes.len();
     let targets: Vec<Candidate> = (0..modes).map(|j| start.target(j, hint)).collect();
-    // Converged roots, each with its frequency rank.
-    let mut roots: Vec<(Root, usize)> = Vec::with_capacity(modes);
+    let held_at_hint = |j: usize| hint.is_some_and(|h| h.get(j).is_some_and(Option::is_some));
+    // Modes continued from their root at the hinted point go by Newton
+    // steps first; they stand if the tracker, given all of them, assigns each
+    // to its own mode.
+    let mut local: Vec<Option<Root>> = (0..modes)
+        .map(|j| {
+            held_at_hint(j)
+                .then(|| continue_local(problem, parameter, &targets[j], settings))
+                .flatten()
+        })
+        .collect();
+    let continued: Vec<usize> = (0..modes).filter(|&j| local[j].is_some()).collect();
+    let mine: Vec<Candidate> = continued.iter().map(|&j| targets[j].clone()).collect();
+    let found: Vec<Candidate> = continued
+        .iter()
+        .filter_map(|&j| local[j].as_ref().map(Root::candidate))
+        .collect();
+    let assigned = match_roots(&mine, &found);
+    if assigned.iter().enumerate().any(|(i, a)| *a != Some(i)) {
+        for &j in &continued {
+            local[j] = None;
+        }
+    }
+    let mut roots: Vec<Settled> = Vec::with_capacity(modes);
     let mut newly_lost = false;
     for (j, target) in targets.iter().enumerate() {
+        if let Some(root) = local[j].take() {
+            roots.push(Settled { root, rank: None });
+            continue;
+        }
         // A mode lost at the previous point (overdamped, say) gets a short
         // retry from its natural mode.
         let was_lost = hint.is_some_and(|h| h.get(j).is_some_and(Option::is_none));
@@ -159,24 +227,27 @@ pub fn iterate(
             settings
         };
         match continue_mode(problem, parameter, target.clone(), budget)? {
-            Some(r) => roots.push(r),
+            Some((root, rank)) => roots.push(Settled {
+                root,
+                rank: Some(rank),
+            }),
             // One lost here may have been taken by a neighbour, which the
             // ranks sort out.
             None => newly_lost |= !was_lost,
         }
     }
     let all = roots.len();
-    let mut kept: Vec<(Root, usize)> = Vec::with_capacity(all);
-    for (r, rank) in roots {
+    let mut kept: Vec<Settled> = Vec::with_capacity(all);
+    for r in roots {
         if kept
             .iter()
-            .all(|(k, _)| !same_root(k, &r, settings.tolerance))
+            .all(|k| !same_root(&k.root, &r.root, settings.tolerance))
         {
-            kept.push((r, rank));
+            kept.push(r);
         }
     }
     if !newly_lost && kept.len() == all {
-        return Ok(kept.into_iter().map(|(r, _)| r).collect());
+        return Ok(kept.into_iter().map(|r| r.root).collect());
     }
     // Two modes met on one root, or one was lost: solve the ranks that no
     // distinct root holds.
@@ -186,8 +257,17 @@ pub fn iterate(
         .filter(|w| w.is_finite() && *w > 0.0)
         .collect();
     guesses.sort_by(f64::total_cmp);
-    let held: Vec<usize> = kept.iter().map(|(_, rank)| *rank).collect();
-    let mut out: Vec<Root> = kept.into_iter().map(|(r, _)| r).collect();
+    let mut held: Vec<usize> = Vec::with_capacity(kept.len());
+    for r in &kept {
+        held.push(match r.rank {
+            Some(rank) => rank,
+            None => rank_of(
+                &problem.roots_at(parameter, r.root.frequency)?,
+                r.root.frequency,
+            ),
+        });
+    }
+    let mut out: Vec<Root> = kept.into_iter().map(|r| r.root).collect();
     for r in by_rank(
         problem,
         parameter,
@@ -219,7 +299,56 @@ pub fn iterate_one(
     target: &Candidate,
     settings: Iteration,
 ) -> Result<Option<Root>, AnalysisError> {
+    if let Some(r) = continue_local(problem, parameter, target, settings) {
+        return Ok(Some(r));
+    }
     Ok(continue_mode(problem, parameter, target.clone(), settings)?.map(|(r, _)| r))
+}
+
+/// Iterates of ω allowed to the local iteration before the full solves
+/// take the mode over.
+const LOCAL_ITERATIONS: usize = 12;
+
+/// The pair cost ([`pair_cost`]) above which a Newton iterate is no longer
+/// taken as the continuation of the previous one: the steps may have reached
+/// another root, and the full solves decide.
+const LOCAL_JUMP: f64 = 0.1;
+
+/// [`continue_mode`] by Newton steps on the mode's eigenpair: the same secant
+/// iteration on ω_root(ω) − ω, each iterate the eigenpair the steps reach
+/// from the previous one. `None` where the problem has no local form or the
+/// steps do not settle, jump, reach ω ≤ 0 or take longer than
+/// [`LOCAL_ITERATIONS`]: the full solves then decide.
+fn continue_local(
+    problem: &dyn FrequencyDependent,
+    parameter: f64,
+    target: &Candidate,
+    settings: Iteration,
+) -> Option<Root> {
+    let mut omega = target.frequency;
+    let floor = OVERDAMPED * omega;
+    let mut from = target.clone();
+    let mut previous: Option<(f64, f64)> = None;
+    for _ in 0..LOCAL_ITERATIONS.min(settings.max_iterations) {
+        if !(omega > floor) {
+            return None;
+        }
+        let r = problem.local_root(parameter, omega, &from)?;
+        if !(r.frequency > 0.0 && r.damping.is_finite())
+            || pair_cost(&from, &r.candidate()) > LOCAL_JUMP
+        {
+            return None;
+        }
+        let residual = r.frequency - omega;
+        if residual.abs() <= settings.tolerance * omega.max(1.0) {
+            return Some(r);
+        }
+        let next = secant_step(omega, residual, previous);
+        previous = Some((omega, residual));
+        omega = next;
+        from = r.candidate();
+    }
+    None
 }
 
 /// One mode iterated from `target`: each iterate is the root that continues
@@ -376,6 +505,29 @@ fn rank_of(roots: &[Root], omega: f64) -> usize {
             .count()
 }
 
+/// The rank-r root continued from its value `first` at the guess by Newton
+/// steps ([`continue_local`]), kept if one full solve at its frequency
+/// confirms that it is a root there of that rank: a fixed point of
+/// ω_r(ω) = ω as the secant and bracket steps of [`solve_rank`] would find,
+/// at two full solves instead of one per iterate.
+fn rank_locally(
+    problem: &dyn FrequencyDependent,
+    parameter: f64,
+    rank: usize,
+    first: &Root,
+    settings: Iteration,
+) -> Result<Option<Root>, AnalysisError> {
+    let Some(r) = continue_local(problem, parameter, &first.candidate(), settings) else {
+        return Ok(None);
+    };
+    let all = problem.roots_at(parameter, r.frequency)?;
+    let confirmed = all
+        .iter()
+        .find(|a| same_root(a, &r, settings.tolerance))
+        .filter(|a| rank_of(&all, a.frequency) == rank);
+    Ok(confirmed.cloned())
+}
+
 /// A sample of f(ω) = ω_r(ω) − ω with its root (None where overdamped).
 type Sample = (f64, f64, Option<Root>);
 
@@ -403,8 +555,11 @@ fn solve_rank(
     let Some(mut now) = eval(guess.max(1e-6))? else {
         return Ok(Rank::Missing);
     };
-    if now.2.is_none() {
+    let Some(first) = now.2.as_ref() else {
         return Ok(Rank::Unconverged);
+    };
+    if let Some(r) = rank_locally(problem, parameter, rank, first, settings)? {
+        return Ok(Rank::Root(r));
     }
     let mut below: Option<Sample> = None;
     let mut above: Option<Sample> = None;

@@ -8,6 +8,7 @@
 pub mod iteration;
 pub mod k_method;
 pub mod modified_k;
+pub mod newton;
 pub mod p_method;
 pub mod pk_method;
 mod trace;

@@ -35,6 +35,7 @@ pub fn modified_k<'a>(plant: &'a dyn Plant, aero: &'a dyn HarmonicAero) -> Itera
         plant,
         aero,
         roots_at,
+        local: None,
         settings: SETTINGS,
     }
 }
