@@ -330,7 +330,7 @@ fn continue_local(
     let mut from = target.clone();
     let mut previous: Option<(f64, f64)> = None;
     for _ in 0..LOCAL_ITERATIONS.min(settings.max_iterations) {
-        if !(omega > floor) {
+        if omega.is_nan() || omega <= floor {
             return None;
         }
         let r = problem.local_root(parameter, omega, &from)?;
