@@ -26,6 +26,7 @@ use crate::operating::Operating;
 use crate::structure::Structure;
 use crate::tracking::{match_roots, pair_cost, Candidate};
 use faer::{c64, Mat};
+use rayon::prelude::*;
 
 /// A harmonic theory at one sweep point: the structure there and the
 /// operating point the aerodynamics are evaluated at.
@@ -143,7 +144,7 @@ impl RootSolver for Iterated<'_> {
 
 /// An eigenproblem whose aerodynamics depend on the frequency ω at which
 /// they are evaluated.
-pub trait FrequencyDependent {
+pub trait FrequencyDependent: Sync {
     /// All roots at `parameter` with the aerodynamics evaluated at ω.
     fn roots_at(&self, parameter: f64, omega: f64) -> Result<Vec<Root>, AnalysisError>;
     /// The root at `parameter` with the aerodynamics evaluated at ω that
@@ -190,6 +191,7 @@ pub fn iterate(
     // steps first; they stand if the tracker, given all of them, assigns each
     // to its own mode.
     let mut local: Vec<Option<Root>> = (0..modes)
+        .into_par_iter()
         .map(|j| {
             held_at_hint(j)
                 .then(|| continue_local(problem, parameter, &targets[j], settings))
@@ -208,32 +210,42 @@ pub fn iterate(
             local[j] = None;
         }
     }
+    // The modes left to full solves, each from its target: a mode lost at the
+    // previous point (overdamped, say) gets a short retry from its natural
+    // mode. Modes are independent, so they run in parallel.
+    let was_lost = |j: usize| hint.is_some_and(|h| h.get(j).is_some_and(Option::is_none));
+    let full: Vec<Result<Option<(Root, usize)>, AnalysisError>> = (0..modes)
+        .into_par_iter()
+        .map(|j| {
+            if local[j].is_some() {
+                return Ok(None);
+            }
+            let budget = if was_lost(j) {
+                Iteration {
+                    max_iterations: settings.max_iterations / 4,
+                    ..settings
+                }
+            } else {
+                settings
+            };
+            continue_mode(problem, parameter, targets[j].clone(), budget)
+        })
+        .collect();
     let mut roots: Vec<Settled> = Vec::with_capacity(modes);
     let mut newly_lost = false;
-    for (j, target) in targets.iter().enumerate() {
+    for (j, settled) in full.into_iter().enumerate() {
         if let Some(root) = local[j].take() {
             roots.push(Settled { root, rank: None });
             continue;
         }
-        // A mode lost at the previous point (overdamped, say) gets a short
-        // retry from its natural mode.
-        let was_lost = hint.is_some_and(|h| h.get(j).is_some_and(Option::is_none));
-        let budget = if was_lost {
-            Iteration {
-                max_iterations: settings.max_iterations / 4,
-                ..settings
-            }
-        } else {
-            settings
-        };
-        match continue_mode(problem, parameter, target.clone(), budget)? {
+        match settled? {
             Some((root, rank)) => roots.push(Settled {
                 root,
                 rank: Some(rank),
             }),
             // One lost here may have been taken by a neighbour, which the
             // ranks sort out.
-            None => newly_lost |= !was_lost,
+            None => newly_lost |= !was_lost(j),
         }
     }
     let all = roots.len();
@@ -257,16 +269,16 @@ pub fn iterate(
         .filter(|w| w.is_finite() && *w > 0.0)
         .collect();
     guesses.sort_by(f64::total_cmp);
-    let mut held: Vec<usize> = Vec::with_capacity(kept.len());
-    for r in &kept {
-        held.push(match r.rank {
-            Some(rank) => rank,
-            None => rank_of(
+    let held: Vec<usize> = kept
+        .par_iter()
+        .map(|r| match r.rank {
+            Some(rank) => Ok(rank),
+            None => Ok(rank_of(
                 &problem.roots_at(parameter, r.root.frequency)?,
                 r.root.frequency,
-            ),
-        });
-    }
+            )),
+        })
+        .collect::<Result<_, AnalysisError>>()?;
     let mut out: Vec<Root> = kept.into_iter().map(|r| r.root).collect();
     for r in by_rank(
         problem,
@@ -422,19 +434,30 @@ fn by_rank(
     held: &[usize],
     settings: Iteration,
 ) -> Result<Vec<Root>, AnalysisError> {
+    let wanted: Vec<usize> = (0..ranks).filter(|r| !held.contains(r)).collect();
+    // The ranks with a guess of their own are independent and solved in
+    // parallel; taken in order, a missing rank ends the walk as before.
+    let guessed: Vec<Result<Rank, AnalysisError>> = wanted
+        .par_iter()
+        .filter_map(|&rank| guesses.get(rank).map(|&w| (rank, w)))
+        .map(|(rank, guess)| solve_rank(problem, parameter, rank, guess, settings))
+        .collect();
+    let mut guessed = guessed.into_iter();
     let mut out: Vec<Root> = Vec::with_capacity(ranks);
-    for rank in (0..ranks).filter(|r| !held.contains(r)) {
-        let guess = match guesses.get(rank) {
-            Some(&w) => w,
+    for &rank in &wanted {
+        let solved = match guessed.next() {
+            Some(solved) => solved?,
             None => {
-                out.last()
+                let guess = out
+                    .last()
                     .map(|r| r.frequency)
                     .or(guesses.last().copied())
                     .unwrap_or(1.0)
-                    * 1.2
+                    * 1.2;
+                solve_rank(problem, parameter, rank, guess, settings)?
             }
         };
-        match solve_rank(problem, parameter, rank, guess, settings)? {
+        match solved {
             Rank::Root(r) => {
                 if out.iter().all(|o| !same_root(o, &r, settings.tolerance)) {
                     out.push(r);
