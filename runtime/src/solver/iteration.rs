@@ -24,7 +24,7 @@ use crate::aero::HarmonicAero;
 use crate::error::AnalysisError;
 use crate::operating::Operating;
 use crate::structure::Structure;
-use crate::tracking::{match_roots, pair_cost, Candidate};
+use crate::tracking::{match_roots, pair_cost, Candidate, MAX_COST};
 use faer::{c64, Mat};
 use rayon::prelude::*;
 
@@ -187,18 +187,26 @@ pub fn iterate(
     let modes = start.shapes.len();
     let targets: Vec<Candidate> = (0..modes).map(|j| start.target(j, hint)).collect();
     let held_at_hint = |j: usize| hint.is_some_and(|h| h.get(j).is_some_and(Option::is_some));
-    // Modes continued from their root at the hinted point go by Newton
-    // steps first; they stand if the tracker, given all of them, assigns each
-    // to its own mode.
+    let any_held = (0..modes).any(held_at_hint);
+    // After the first point every mode goes by Newton steps first: a mode
+    // from its root at the hinted point, a mode lost there from its natural
+    // mode (the short retry). The continued ones stand if the tracker, given
+    // all of them, assigns each to its own mode.
     let mut local: Vec<Option<Root>> = (0..modes)
         .into_par_iter()
         .map(|j| {
-            held_at_hint(j)
-                .then(|| continue_local(problem, parameter, &targets[j], settings))
-                .flatten()
+            if held_at_hint(j) {
+                continue_local(problem, parameter, &targets[j], settings, LOCAL_JUMP)
+            } else if any_held {
+                continue_local(problem, parameter, &targets[j], settings, MAX_COST)
+            } else {
+                None
+            }
         })
         .collect();
-    let continued: Vec<usize> = (0..modes).filter(|&j| local[j].is_some()).collect();
+    let continued: Vec<usize> = (0..modes)
+        .filter(|&j| held_at_hint(j) && local[j].is_some())
+        .collect();
     let mine: Vec<Candidate> = continued.iter().map(|&j| targets[j].clone()).collect();
     let found: Vec<Candidate> = continued
         .iter()
@@ -311,7 +319,7 @@ pub fn iterate_one(
     target: &Candidate,
     settings: Iteration,
 ) -> Result<Option<Root>, AnalysisError> {
-    if let Some(r) = continue_local(problem, parameter, target, settings) {
+    if let Some(r) = continue_local(problem, parameter, target, settings, LOCAL_JUMP) {
         return Ok(Some(r));
     }
     Ok(continue_mode(problem, parameter, target.clone(), settings)?.map(|(r, _)| r))
@@ -328,16 +336,20 @@ const LOCAL_JUMP: f64 = 0.1;
 
 /// [`continue_mode`] by Newton steps on the mode's eigenpair: the same secant
 /// iteration on ω_root(ω) − ω, each iterate the eigenpair the steps reach
-/// from the previous one. `None` where the problem has no local form or the
-/// steps do not settle, jump, reach ω ≤ 0 or take longer than
-/// [`LOCAL_ITERATIONS`]: the full solves then decide.
+/// from the previous one. The first iterate may cost up to `first_jump`
+/// from `target` ([`LOCAL_JUMP`] from a root, the tracker's [`MAX_COST`]
+/// from a natural mode), later ones [`LOCAL_JUMP`]. `None` where the problem
+/// has no local form or the steps do not settle, jump further, reach ω ≤ 0
+/// or take longer than [`LOCAL_ITERATIONS`]: the full solves then decide.
 fn continue_local(
     problem: &dyn FrequencyDependent,
     parameter: f64,
     target: &Candidate,
     settings: Iteration,
+    first_jump: f64,
 ) -> Option<Root> {
     let mut omega = target.frequency;
+    let mut jump = first_jump;
     let floor = OVERDAMPED * omega;
     let mut from = target.clone();
     let mut previous: Option<(f64, f64)> = None;
@@ -346,8 +358,7 @@ fn continue_local(
             return None;
         }
         let r = problem.local_root(parameter, omega, &from)?;
-        if !(r.frequency > 0.0 && r.damping.is_finite())
-            || pair_cost(&from, &r.candidate()) > LOCAL_JUMP
+        if !(r.frequency > 0.0 && r.damping.is_finite()) || pair_cost(&from, &r.candidate()) > jump
         {
             return None;
         }
@@ -359,6 +370,7 @@ fn continue_local(
         previous = Some((omega, residual));
         omega = next;
         from = r.candidate();
+        jump = LOCAL_JUMP;
     }
     None
 }
@@ -540,7 +552,8 @@ fn rank_locally(
     first: &Root,
     settings: Iteration,
 ) -> Result<Option<Root>, AnalysisError> {
-    let Some(r) = continue_local(problem, parameter, &first.candidate(), settings) else {
+    let Some(r) = continue_local(problem, parameter, &first.candidate(), settings, LOCAL_JUMP)
+    else {
         return Ok(None);
     };
     let all = problem.roots_at(parameter, r.frequency)?;
