@@ -237,6 +237,30 @@ pub struct GapEntry {
     pub first: f64,
 }
 
+/// What the p-k or modified k iteration spent: full eigen solves and Newton
+/// steps in all, and on average per mode and point.
+#[derive(Serialize)]
+pub struct IterationEntry {
+    pub mode_points: usize,
+    pub full_solves: usize,
+    pub newton_steps: usize,
+    pub full_solves_per_mode_point: f64,
+    pub newton_steps_per_mode_point: f64,
+}
+
+impl IterationEntry {
+    fn of(w: crate::solver::Work) -> IterationEntry {
+        let per = |n: usize| n as f64 / w.mode_points.max(1) as f64;
+        IterationEntry {
+            mode_points: w.mode_points,
+            full_solves: w.full_solves,
+            newton_steps: w.newton_steps,
+            full_solves_per_mode_point: per(w.full_solves),
+            newton_steps_per_mode_point: per(w.newton_steps),
+        }
+    }
+}
+
 /// `aeroflutter flutter --json`.
 #[derive(Serialize)]
 pub struct FlutterDocument<'a> {
@@ -250,6 +274,9 @@ pub struct FlutterDocument<'a> {
     pub verdict: VerdictEntry,
     pub gaps: Vec<GapEntry>,
     pub eigen_solves: usize,
+    /// The frequency iteration's work (p-k and modified k only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub iteration: Option<IterationEntry>,
     /// g_s of `structure.damping`.
     pub structural_damping: f64,
     /// g_j of `structure.mode_damping`, when the case gives them.
@@ -335,6 +362,7 @@ impl<'a> FlutterDocument<'a> {
                 })
                 .collect(),
             eigen_solves: a.trace.solves,
+            iteration: a.trace.work.map(IterationEntry::of),
             structural_damping: case.structural_damping,
             mode_damping: &case.mode_damping,
             warnings: &a.warnings,

@@ -19,7 +19,7 @@
 //! jointly.
 
 use super::newton::Polynomial;
-use super::{Plant, Root, RootSolver, StartModes};
+use super::{Plant, Root, RootSolver, StartModes, Work};
 use crate::aero::HarmonicAero;
 use crate::error::AnalysisError;
 use crate::operating::Operating;
@@ -27,6 +27,7 @@ use crate::structure::Structure;
 use crate::tracking::{match_roots, pair_cost, Candidate, MAX_COST};
 use faer::{c64, Mat};
 use rayon::prelude::*;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// A harmonic theory at one sweep point: the structure there and the
 /// operating point the aerodynamics are evaluated at.
@@ -64,6 +65,48 @@ pub struct Iterated<'a> {
     /// Newton steps on each mode's eigenpair where the method has them.
     pub local: Option<LocalForm>,
     pub settings: Iteration,
+    pub counters: Counters,
+}
+
+impl<'a> Iterated<'a> {
+    pub fn new(
+        plant: &'a dyn Plant,
+        aero: &'a dyn HarmonicAero,
+        roots_at: FrozenRoots,
+        local: Option<LocalForm>,
+        settings: Iteration,
+    ) -> Self {
+        Iterated {
+            plant,
+            aero,
+            roots_at,
+            local,
+            settings,
+            counters: Counters::default(),
+        }
+    }
+}
+
+/// The work of the iteration so far, counted across threads.
+#[derive(Default)]
+pub struct Counters {
+    mode_points: AtomicUsize,
+    full_solves: AtomicUsize,
+    newton_steps: AtomicUsize,
+}
+
+impl Counters {
+    fn add(counter: &AtomicUsize, n: usize) {
+        counter.fetch_add(n, Ordering::Relaxed);
+    }
+
+    fn work(&self) -> Work {
+        Work {
+            mode_points: self.mode_points.load(Ordering::Relaxed),
+            full_solves: self.full_solves.load(Ordering::Relaxed),
+            newton_steps: self.newton_steps.load(Ordering::Relaxed),
+        }
+    }
 }
 
 /// A point's eigenproblem as a function of ω.
@@ -71,17 +114,23 @@ struct AtPoint<'p, 'a> {
     point: &'p HarmonicPoint<'a>,
     roots_at: FrozenRoots,
     local: Option<LocalForm>,
+    counters: &'p Counters,
 }
 
 impl FrequencyDependent for AtPoint<'_, '_> {
     fn roots_at(&self, parameter: f64, omega: f64) -> Result<Vec<Root>, AnalysisError> {
+        Counters::add(&self.counters.full_solves, 1);
         (self.roots_at)(self.point, parameter, omega)
     }
 
     fn local_root(&self, parameter: f64, omega: f64, start: &Candidate) -> Option<Root> {
         let local = self.local?;
         let s = (local.value)(start.frequency, start.damping);
-        let (s, shape) = (local.polynomial)(self.point, omega).eigenpair(s, &start.shape)?;
+        let mut steps = 0;
+        let converged =
+            (local.polynomial)(self.point, omega).eigenpair(s, &start.shape, &mut steps);
+        Counters::add(&self.counters.newton_steps, steps);
+        let (s, shape) = converged?;
         Some((local.root)(s, shape, parameter))
     }
 }
@@ -107,6 +156,7 @@ impl Iterated<'_> {
             point: &point,
             roots_at: self.roots_at,
             local: self.local,
+            counters: &self.counters,
         })?;
         self.plant.place(&at, roots(&mut out));
         Ok(out)
@@ -118,6 +168,10 @@ impl RootSolver for Iterated<'_> {
         true
     }
 
+    fn work(&self) -> Option<Work> {
+        Some(self.counters.work())
+    }
+
     /// Each mode's root with the aerodynamics at its own frequency; a mode
     /// whose root is lost (an overdamped pair has no frequency to iterate
     /// on) or does not settle is left out, and tracking reports the gap.
@@ -126,6 +180,7 @@ impl RootSolver for Iterated<'_> {
         parameter: f64,
         hint: Option<&[Option<Root>]>,
     ) -> Result<Vec<Root>, AnalysisError> {
+        Counters::add(&self.counters.mode_points, self.plant.start().shapes.len());
         self.at(
             parameter,
             |p| iterate(p, parameter, self.plant.start(), hint, self.settings),
@@ -134,6 +189,7 @@ impl RootSolver for Iterated<'_> {
     }
 
     fn root_of(&self, parameter: f64, target: &Candidate) -> Result<Option<Root>, AnalysisError> {
+        Counters::add(&self.counters.mode_points, 1);
         self.at(
             parameter,
             |p| iterate_one(p, parameter, target, self.settings),

@@ -87,12 +87,29 @@ pub trait RootSolver: Sync {
     fn needs_hint(&self) -> bool {
         false
     }
+    /// What a frequency-iterated solver has spent so far; `None` for solvers
+    /// with one eigen solve per point.
+    fn work(&self) -> Option<Work> {
+        None
+    }
     /// The root at P that continues `target` alone (refinement follows one
     /// mode). Solvers that need a hint iterate per mode and override this to
     /// iterate only that one.
     fn root_of(&self, parameter: f64, target: &Candidate) -> Result<Option<Root>, AnalysisError> {
         Ok(continuation(target, &self.roots(parameter, None)?))
     }
+}
+
+/// The work of a frequency iteration (p-k, modified k) over a sweep and its
+/// refinement.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Work {
+    /// Modes iterated at a point, summed over the points solved.
+    pub mode_points: usize,
+    /// Full eigen solves of the frozen eigenproblem.
+    pub full_solves: usize,
+    /// Newton steps on one eigenpair (one LU of the structure's size each).
+    pub newton_steps: usize,
 }
 
 /// A static divergence point: a real root of the aeroelastic system

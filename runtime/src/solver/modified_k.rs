@@ -31,19 +31,16 @@ const SETTINGS: Iteration = Iteration {
 /// The modified k method over a plant and a harmonic theory F(ω) with
 /// −ω²Mq + Kq = Fq.
 pub fn modified_k<'a>(plant: &'a dyn Plant, aero: &'a dyn HarmonicAero) -> Iterated<'a> {
-    Iterated {
-        plant,
-        aero,
-        roots_at,
+    Iterated::new(
+        plant, aero, roots_at,
         // A full solve at every iterate. Newton steps on each eigenpair (as
         // the p-k method takes) agree to 1e-9 on Couch's blade and make
         // loewy-k 2.4× faster, but on the NREL 5 MW blade, where Loewy's wake
         // is near resonance and the iteration has two solutions per mode,
         // they settle modes 3 and 4 on other solutions than the validated
         // full solves (two more flutter points, 28.49 and 35.97 rpm).
-        local: None,
-        settings: SETTINGS,
-    }
+        None, SETTINGS,
+    )
 }
 
 /// All roots of eq. 4-24 with the aerodynamics evaluated at ω.

@@ -45,8 +45,9 @@ impl Polynomial {
     }
 
     /// The eigenpair nearest (s, v), converged by Newton steps; `None` where
-    /// the steps do not settle or leave the finite numbers.
-    pub fn eigenpair(&self, mut s: c64, v: &[c64]) -> Option<(c64, Vec<c64>)> {
+    /// the steps do not settle or leave the finite numbers. `steps` counts
+    /// the steps taken (one LU each).
+    pub fn eigenpair(&self, mut s: c64, v: &[c64], steps: &mut usize) -> Option<(c64, Vec<c64>)> {
         let n = self.a0.nrows();
         if v.len() != n || n == 0 {
             return None;
@@ -59,6 +60,7 @@ impl Polynomial {
         let w: Vec<c64> = v.iter().map(|z| z / scale).collect();
         let mut v = Mat::from_fn(n, 1, |i, _| v[i]);
         for _ in 0..STEPS {
+            *steps += 1;
             let mut u = self.derivative_times(s, &v);
             self.at(s).partial_piv_lu().solve_in_place(u.as_mut());
             let wu: c64 = (0..n).map(|i| w[i].conj() * u[(i, 0)]).sum();
@@ -106,7 +108,14 @@ mod tests {
         let eig = crate::linalg::eig_real(a.as_ref()).expect("a small real eigenproblem");
         for (i, &p) in eig.values.iter().enumerate() {
             let v: Vec<c64> = (0..2).map(|r| eig.vectors[(r, i)]).collect();
-            let (s, x) = t.eigenpair(p * 1.05, &v).expect("Newton converges");
+            let mut steps = 0;
+            let (s, x) = t
+                .eigenpair(p * 1.05, &v, &mut steps)
+                .expect("Newton converges");
+            assert!(
+                steps <= 6,
+                "{steps} steps: quadratic convergence from 5 % off"
+            );
             assert!((s - p).norm() <= 1e-10 * p.norm(), "{s} against {p}");
             let residual = t.at(s) * Mat::from_fn(2, 1, |i, _| x[i]);
             let size: f64 = x.iter().map(|z| z.norm()).fold(0.0, f64::max);

@@ -22,17 +22,17 @@ const SETTINGS: Iteration = Iteration {
 
 /// The p-k method over a plant and a harmonic theory.
 pub fn pk_method<'a>(plant: &'a dyn Plant, aero: &'a dyn HarmonicAero) -> Iterated<'a> {
-    Iterated {
+    Iterated::new(
         plant,
         aero,
         roots_at,
-        local: Some(LocalForm {
+        Some(LocalForm {
             polynomial,
             value: |frequency, damping| c64::new(0.5 * damping * frequency, frequency),
             root: Root::from_p,
         }),
-        settings: SETTINGS,
-    }
+        SETTINGS,
+    )
 }
 
 /// The damping and stiffness of M q̈ + C q̇ + K q = 0 with the aerodynamics

@@ -3,7 +3,7 @@
 //! halves the step where a mode is lost or jumps, and refines every zero
 //! crossing of a mode's damping by the Illinois method well below the step.
 
-use super::{FlutterPoint, Root, RootSolver, StartModes};
+use super::{FlutterPoint, Root, RootSolver, StartModes, Work};
 use crate::error::AnalysisError;
 use crate::modes::ModeKind;
 use crate::tracking::{assign, Candidate, MAX_COST};
@@ -67,6 +67,8 @@ pub struct Trace {
     pub noise: f64,
     /// Eigen solves spent (sweep and refinement).
     pub solves: usize,
+    /// What a frequency-iterated solver spent on them.
+    pub work: Option<Work>,
 }
 
 impl Trace {
@@ -315,6 +317,7 @@ pub fn trace(solver: &dyn RootSolver, parameters: &[f64], start: &StartModes) ->
         damping_scale,
         noise,
         solves,
+        work: solver.work(),
     }
 }
 
