@@ -7,7 +7,7 @@ mod common;
 
 use aeroflutter::case::{self, Case, Override};
 use aeroflutter::sensitivity::{
-    self, central_difference, Parameter, Property, SensitivityAnalysis,
+    self, central_difference, Boundary, Parameter, Property, SensitivityAnalysis,
 };
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
@@ -30,22 +30,44 @@ const STEP: f64 = 1e-4;
 const TOLERANCE: f64 = 1e-4;
 const FLOOR: f64 = 1e-3;
 
-/// Every sensitivity of a case against a central difference; θ = 0 is
-/// compared as (1/U)·dU/dθ.
+/// Every sensitivity of a case against a central difference, of the
+/// flutter point and, where the sweep has one, of the divergence point;
+/// θ = 0 is compared as (1/U)·dU/dθ.
 fn check_all(c: &Case) -> SensitivityAnalysis {
     let s = sensitivity::analyse(c).expect("the sensitivities");
     for e in &s.flutter {
-        let fd = central_difference(c, e.parameter, STEP).expect("two analyses");
-        let exact = e.speed.central();
-        let scale = if e.value == 0.0 { 1.0 } else { e.value.abs() } / s.speed;
-        let (a, b) = (exact * scale, fd * scale);
-        assert!(
-            (a - b).abs() <= TOLERANCE * a.abs().max(FLOOR),
-            "{}: exact {a:e}, central difference {b:e}",
-            e.parameter.name()
-        );
+        let fd = central_difference(c, e.parameter, STEP, Boundary::Flutter).expect("two analyses");
+        agree(e.parameter, e.value, s.speed, e.speed.central(), fd);
     }
+    check_divergence(c, &s);
     s
+}
+
+/// θ/U·dU/dθ (or (1/U)·dU/dθ where θ = 0) of `exact` and `fd` agree.
+fn agree(parameter: Parameter, value: f64, speed: f64, exact: f64, fd: f64) {
+    let scale = if value == 0.0 { 1.0 } else { value.abs() } / speed;
+    let (a, b) = (exact * scale, fd * scale);
+    assert!(
+        (a - b).abs() <= TOLERANCE * a.abs().max(FLOOR),
+        "{}: exact {a:e}, central difference {b:e}",
+        parameter.name()
+    );
+}
+
+/// Every divergence sensitivity against a central difference of two
+/// divergence analyses, where the sweep has a divergence point.
+fn check_divergence(c: &Case, s: &SensitivityAnalysis) {
+    let Some(speed) = s.divergence else {
+        return;
+    };
+    for e in &s.flutter {
+        let d = e
+            .divergence
+            .expect("a divergence slope beside each flutter one");
+        let fd =
+            central_difference(c, e.parameter, STEP, Boundary::Divergence).expect("two analyses");
+        agree(e.parameter, e.value, speed, d.derivative, fd);
+    }
 }
 
 /// Σ θ/U·dU/dθ over a set of properties (every segment) and keys.
@@ -65,11 +87,31 @@ fn total(s: &SensitivityAnalysis, properties: &[Property], density: bool) -> f64
 /// 1/√α (time scales as √(mass/stiffness), and the aerodynamic and
 /// centrifugal loads keep their ratio): the normalised sensitivities sum to
 /// +½ and −½.
+/// The same holds for the divergence point, where there is one.
 fn scaling_laws(s: &SensitivityAnalysis) {
     let stiffness = total(s, &[Property::Ei, Property::Gj], false);
     let mass = total(s, &[Property::MassPerLength, Property::PolarInertia], true);
     assert!((stiffness - 0.5).abs() < 1e-9, "Σ stiffness {stiffness}");
     assert!((mass + 0.5).abs() < 1e-9, "Σ mass {mass}");
+    if s.divergence.is_some() {
+        let sum = |properties: &[Property], density: bool| -> f64 {
+            s.flutter
+                .iter()
+                .filter(|e| match e.parameter {
+                    Parameter::Section { property, .. } => properties.contains(&property),
+                    Parameter::AirDensity => density,
+                })
+                .map(|e| e.divergence.expect("a divergence slope").normalised)
+                .sum()
+        };
+        let stiffness = sum(&[Property::Ei, Property::Gj], false);
+        let mass = sum(&[Property::MassPerLength, Property::PolarInertia], true);
+        assert!(
+            (stiffness - 0.5).abs() < 1e-9,
+            "divergence: Σ stiffness {stiffness}"
+        );
+        assert!((mass + 0.5).abs() < 1e-9, "divergence: Σ mass {mass}");
+    }
 }
 
 #[test]
@@ -115,6 +157,57 @@ fn goland_theodorsen_k_matches_central_differences_and_scaling() {
 fn nrel_wagner_p_matches_central_differences_and_scaling() {
     let s = check_all(&shipped("nrel-5mw.toml", &[]));
     scaling_laws(&s);
+}
+
+/// Goland's divergence (the sweep taken to 400 m/s) is pure torsion in
+/// strip theory: the static lift depends on θ alone and K has no
+/// bending-torsion coupling, so GJ θ'' + q c e C_Lα θ = 0 with e = b(a + ½)
+/// and C_Lα = 2π gives q_D = π² GJ / (4 L² c e C_Lα). Hence U_D = √(2q_D/ρ)
+/// (276.6 m/s), θ/U_D·dU_D/dθ = +½ for GJ, −½ for ρ, −1 for the chord
+/// (c e ∝ c²), −½·a/(a + ½) for the elastic axis, and 0 for EI and the
+/// mass properties. The p method (Wagner's states at rest give C = 1) and
+/// the k method (T(0, U)) agree with this and with central differences.
+#[test]
+fn goland_divergence_matches_closed_form_and_central_differences() {
+    let (gj, length, chord, a, rho) = (9.88e5, 6.096, 1.8288, -0.34, 1.02);
+    let e = 0.5 * chord * (a + 0.5);
+    let q = std::f64::consts::PI.powi(2) * gj
+        / (4.0 * length * length * chord * e * 2.0 * std::f64::consts::PI);
+    let closed = (2.0 * q / rho).sqrt();
+    for method in ["wagner-p", "theodorsen-k"] {
+        let c = shipped(
+            "goland.toml",
+            &[
+                &format!("analysis.method=\"{method}\""),
+                "sweep.to=400.0",
+                "sweep.points=81",
+            ],
+        );
+        let s = sensitivity::analyse(&c).expect("the sensitivities");
+        let speed = s.divergence.expect("a divergence point below 400 m/s");
+        assert!(
+            (speed / closed - 1.0).abs() < 1e-8,
+            "{method}: U_D {speed}, closed form {closed}"
+        );
+        for e in &s.flutter {
+            let expected = match e.parameter {
+                Parameter::AirDensity => -0.5,
+                Parameter::Section { property, .. } => match property {
+                    Property::Gj => 0.5,
+                    Property::Chord => -1.0,
+                    Property::ElasticAxis => -0.5 * a / (a + 0.5),
+                    _ => 0.0,
+                },
+            };
+            let got = e.divergence.expect("a divergence slope").normalised;
+            assert!(
+                (got - expected).abs() < 1e-9,
+                "{method} {}: θ/U_D·dU_D/dθ {got}, closed form {expected}",
+                e.parameter.name()
+            );
+        }
+        check_divergence(&c, &s);
+    }
 }
 
 /// The Goland cg-offset and elastic-axis sensitivities are the slope of

@@ -191,9 +191,9 @@ pub(crate) enum Command {
         #[arg(long, value_name = "SHARD.json", num_args = 1.., conflicts_with_all = ["case", "set", "shard", "plot", "method", "states", "tracked_modes"])]
         merge: Vec<PathBuf>,
     },
-    /// Flutter sensitivities: the derivative of the flutter point with respect to every section property of every segment.
+    /// Flutter sensitivities: the derivative of the flutter (and divergence) point with respect to every section property of every segment.
     #[command(
-        after_help = "Methods: wagner-p and peters-2d-p (airspeed sweeps, and rotor-speed sweeps in hover), theodorsen-pk on a wing.\n\n\
+        after_help = "Methods: wagner-p and peters-2d-p (airspeed sweeps, and rotor-speed sweeps in hover), theodorsen-pk and theodorsen-k on a wing.\n\n\
                       Example:\n  aeroflutter sensitivity cases/goland.toml --method wagner-p --plot goland-sensitivity.svg --check 5"
     )]
     Sensitivity {
@@ -207,7 +207,7 @@ pub(crate) enum Command {
         /// Write each property's sensitivity along the span (SVG) to this file.
         #[arg(long, value_name = "FILE.svg")]
         plot: Option<PathBuf>,
-        /// Check the N largest against central differences of two full analyses each.
+        /// Check the N largest against central differences of two full analyses each (flutter, and divergence where the sweep has it).
         #[arg(long, value_name = "N", default_value_t = 0)]
         check: usize,
     },

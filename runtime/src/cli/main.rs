@@ -386,13 +386,16 @@ fn run(cli: &Cli) -> Result<(), Error> {
                 .iter()
                 .take(*check)
                 .map(|e| {
-                    let step = aeroflutter::sensitivity::CHECK_STEP;
-                    aeroflutter::sensitivity::central_difference(&case, e.parameter, step).map(
-                        |d| report::sensitivity::Check {
-                            parameter: e.parameter,
-                            central_difference: d,
+                    use aeroflutter::sensitivity::{central_difference, Boundary, CHECK_STEP};
+                    let fd = |b| central_difference(&case, e.parameter, CHECK_STEP, b);
+                    Ok::<_, Error>(report::sensitivity::Check {
+                        parameter: e.parameter,
+                        central_difference: fd(Boundary::Flutter)?,
+                        divergence: match s.divergence {
+                            Some(_) => Some(fd(Boundary::Divergence)?),
+                            None => None,
                         },
-                    )
+                    })
                 })
                 .collect::<Result<Vec<_>, _>>()?;
             let mut files = Vec::new();

@@ -2,18 +2,29 @@
 //! the JSON document and the CSV of every parameter, and the SVG of each
 //! property's normalised sensitivity along the span (one bar per segment).
 
-use crate::case::Case;
+use crate::case::{Case, SweepVariable};
 use crate::report::flutter::{display_speed, variable_label};
 use crate::sensitivity::{Parameter, Property, SensitivityAnalysis, Slope};
 use serde::Serialize;
 use std::fmt::Write as _;
 
-/// A central-difference check of one sensitivity: dU_F/dθ from two full
-/// analyses at θ ± h.
+/// A central-difference check of one sensitivity: dU_F/dθ (and dU_D/dθ
+/// where the sweep has a divergence point) from two full analyses at θ ± h.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Check {
     pub parameter: Parameter,
     pub central_difference: f64,
+    pub divergence: Option<f64>,
+}
+
+/// "value (difference)": the difference of the normalised sensitivities
+/// (of (1/U)·dU/dθ where θ = 0) of the central difference `fd` and the
+/// slope `exact`, relative to the larger of |normalised| and 10⁻³ (the
+/// tests' criterion), for a point at `speed`.
+fn checked(variable: SweepVariable, fd: f64, exact: f64, value: f64, speed: f64) -> String {
+    let scale = if value == 0.0 { 1.0 } else { value.abs() } / speed.abs();
+    let rel = (fd - exact).abs() * scale / (exact.abs() * scale).max(1e-3);
+    format!("{:>14.6e} ({rel:.1e})", display_speed(variable, fd))
 }
 
 /// How many rows the terminal table shows (the JSON and CSV have all).
@@ -31,19 +42,41 @@ pub fn table(case: &Case, s: &SensitivityAnalysis, checks: &[Check]) -> String {
         s.frequency,
         s.mode
     );
+    if let Some(d) = s.divergence {
+        let _ = writeln!(
+            out,
+            "divergence at {name} = {:.4} {unit}",
+            display_speed(s.variable, d)
+        );
+    }
+    let divergence = s.divergence.is_some();
     let _ = writeln!(
         out,
-        "{:>4}  {:<26} {:>12} {:>12} {:>14} {:>14}{}",
+        "{:>4}  {:<26} {:>12} {:>12} {:>14} {:>14}{}{}{}",
         "rank",
         "parameter",
         "value (SI)",
         "θ/U·dU/dθ",
         format!("dU/dθ ({unit})"),
         "dω/dθ (rad/s)",
+        if divergence {
+            format!(
+                " {:>14} {:>14}",
+                "θ/U_D·dU_D/dθ",
+                format!("dU_D/dθ ({unit})")
+            )
+        } else {
+            String::new()
+        },
         if checks.is_empty() {
             ""
         } else {
             "   central difference"
+        },
+        if checks.is_empty() || !divergence {
+            ""
+        } else {
+            "             divergence c.d."
         }
     );
     for (i, e) in s.flutter.iter().take(TABLE_ROWS).enumerate() {
@@ -59,15 +92,35 @@ pub fn table(case: &Case, s: &SensitivityAnalysis, checks: &[Check]) -> String {
             .iter()
             .find(|c| c.parameter == e.parameter)
             .map(|c| {
-                let fd = c.central_difference;
-                let exact = e.speed.central();
-                let rel = (fd - exact).abs() / exact.abs().max(f64::MIN_POSITIVE);
-                format!("   {:>14.6e} ({rel:.1e})", display_speed(s.variable, fd))
+                let mut t = format!(
+                    "   {}",
+                    checked(
+                        s.variable,
+                        c.central_difference,
+                        e.speed.central(),
+                        e.value,
+                        s.speed
+                    )
+                );
+                if let (Some(fd), Some(d), Some(u)) = (c.divergence, e.divergence, s.divergence) {
+                    t += &format!("   {}", checked(s.variable, fd, d.derivative, e.value, u));
+                }
+                t
+            })
+            .unwrap_or_default();
+        let diverge = e
+            .divergence
+            .map(|d| {
+                format!(
+                    " {:>14.5} {:>14.6e}",
+                    d.normalised,
+                    display_speed(s.variable, d.derivative)
+                )
             })
             .unwrap_or_default();
         let _ = writeln!(
             out,
-            "{:>4}  {:<26} {:>12.5e} {:>12.5} {slope} {:>14.5e}{check}",
+            "{:>4}  {:<26} {:>12.5e} {:>12.5} {slope} {:>14.5e}{diverge}{check}",
             i + 1,
             e.parameter.name(),
             e.value,
@@ -84,8 +137,13 @@ pub fn table(case: &Case, s: &SensitivityAnalysis, checks: &[Check]) -> String {
     }
     let _ = writeln!(
         out,
-        "θ/U·dU/dθ: the relative change of the flutter {} per relative change of θ (0.1 = 1 % more θ raises it by 0.1 %).",
-        name.split(' ').next().unwrap_or("speed").to_lowercase()
+        "θ/U·dU/dθ: the relative change of the flutter {} per relative change of θ (0.1 = 1 % more θ raises it by 0.1 %){}.",
+        match s.variable {
+            SweepVariable::Airspeed => "airspeed",
+            SweepVariable::RotorSpeed => "rotor speed",
+            SweepVariable::ForwardSpeed => "forward speed",
+        },
+        if divergence { "; θ/U_D·dU_D/dθ: the same of the divergence point" } else { "" }
     );
     out
 }
@@ -93,7 +151,7 @@ pub fn table(case: &Case, s: &SensitivityAnalysis, checks: &[Check]) -> String {
 /// The CSV of every sensitivity (SI; dU/dθ in the sweep variable's SI unit).
 pub fn csv(s: &SensitivityAnalysis) -> String {
     let mut out = String::from(
-        "parameter,segment,property,value,normalised,d_speed_d_theta,d_speed_d_theta_increase,d_speed_d_theta_decrease,d_frequency_d_theta\n",
+        "parameter,segment,property,value,normalised,d_speed_d_theta,d_speed_d_theta_increase,d_speed_d_theta_decrease,d_frequency_d_theta,divergence_normalised,d_divergence_speed_d_theta\n",
     );
     for e in &s.flutter {
         let (segment, property) = match e.parameter {
@@ -106,9 +164,13 @@ pub fn csv(s: &SensitivityAnalysis) -> String {
             Slope::Smooth(d) => (d, d),
             Slope::OneSided { increase, decrease } => (increase, decrease),
         };
+        let (dn, dd) = e
+            .divergence
+            .map(|d| (format!("{:e}", d.normalised), format!("{:e}", d.derivative)))
+            .unwrap_or_default();
         let _ = writeln!(
             out,
-            "{},{segment},{property},{:e},{:e},{:e},{inc:e},{dec:e},{:e}",
+            "{},{segment},{property},{:e},{:e},{:e},{inc:e},{dec:e},{:e},{dn},{dd}",
             e.parameter.name(),
             e.value,
             e.normalised,
@@ -128,6 +190,8 @@ pub struct SensitivityDocument<'a> {
     pub flutter_speed: f64,
     pub flutter_frequency_rad_s: f64,
     pub mode: usize,
+    /// The first divergence point of the sweep (as `flutter_speed`), if any.
+    pub divergence_speed: Option<f64>,
     pub sensitivities: Vec<SensitivityEntry>,
     pub natural_frequencies: Vec<FrequencyEntry>,
 }
@@ -150,6 +214,12 @@ pub struct SensitivityEntry {
     pub d_frequency_rad_s: f64,
     /// A central difference of two full analyses, where one was asked for.
     pub central_difference: Option<f64>,
+    /// θ/U_D · dU_D/dθ of the divergence point, where the sweep has one.
+    pub divergence_normalised: Option<f64>,
+    /// dU_D/dθ (SI, as `d_speed`).
+    pub d_divergence_speed: Option<f64>,
+    /// dU_D/dθ from two full analyses, where a check was asked for.
+    pub divergence_central_difference: Option<f64>,
 }
 
 #[derive(Serialize)]
@@ -170,6 +240,7 @@ impl<'a> SensitivityDocument<'a> {
                     Parameter::Section { segment, property } => (Some(segment + 1), property.key()),
                     Parameter::AirDensity => (None, "air.density"),
                 };
+                let check = checks.iter().find(|c| c.parameter == e.parameter);
                 let (one_sided, inc, dec) = match e.speed {
                     Slope::Smooth(d) => (false, d, d),
                     Slope::OneSided { increase, decrease } => (true, increase, decrease),
@@ -185,10 +256,10 @@ impl<'a> SensitivityDocument<'a> {
                     d_speed_increase: inc,
                     d_speed_decrease: dec,
                     d_frequency_rad_s: e.frequency,
-                    central_difference: checks
-                        .iter()
-                        .find(|c| c.parameter == e.parameter)
-                        .map(|c| c.central_difference),
+                    central_difference: check.map(|c| c.central_difference),
+                    divergence_normalised: e.divergence.map(|d| d.normalised),
+                    d_divergence_speed: e.divergence.map(|d| d.derivative),
+                    divergence_central_difference: check.and_then(|c| c.divergence),
                 }
             })
             .collect();
@@ -198,6 +269,7 @@ impl<'a> SensitivityDocument<'a> {
             flutter_speed: s.speed,
             flutter_frequency_rad_s: s.frequency,
             mode: s.mode,
+            divergence_speed: s.divergence,
             sensitivities,
             natural_frequencies: s
                 .natural

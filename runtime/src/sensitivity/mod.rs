@@ -11,9 +11,12 @@
 //!   dω_F/dθ = Im(∂λ/∂θ) + Im(∂λ/∂U) dU_F/dθ
 //! (U is the sweep variable: the airspeed of a wing, Ω of a rotor-speed
 //! sweep). The p-k method on a wing differentiates its harmonic flutter
-//! determinant instead ([`pk_method`]). docs/sensitivity.md gives the method
-//! and how to read the numbers.
+//! determinant instead ([`pk_method`]). The divergence point U_D, where a
+//! real root crosses zero, is where the static stiffness is singular:
+//! dU_D/dθ = −(∂μ/∂θ)/(∂μ/∂U) of its eigenvalue μ = 0 ([`divergence`]).
+//! docs/sensitivity.md gives the method and how to read the numbers.
 
+mod divergence;
 mod eigenvalue;
 pub mod parameter;
 mod pk_method;
@@ -72,6 +75,17 @@ pub struct Sensitivity {
     /// θ/U_F · dU_F/dθ: the relative change of the flutter speed per
     /// relative change of θ (0 where θ = 0; see `speed` then).
     pub normalised: f64,
+    /// The slope of the divergence point, where the sweep has one.
+    pub divergence: Option<DivergenceSlope>,
+}
+
+/// The sensitivity of the divergence point U_D to one parameter.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DivergenceSlope {
+    /// dU_D/dθ, in the unit of `Sensitivity::speed`.
+    pub derivative: f64,
+    /// θ/U_D · dU_D/dθ.
+    pub normalised: f64,
 }
 
 /// The sensitivity of one natural frequency to one parameter.
@@ -96,6 +110,9 @@ pub struct SensitivityAnalysis {
     pub frequency: f64,
     /// 1-based tracked mode that flutters.
     pub mode: usize,
+    /// The first divergence point of the sweep refined to a zero real root
+    /// (sweep variable, SI), where there is one.
+    pub divergence: Option<f64>,
     /// Every parameter, sorted by |normalised| (largest first).
     pub flutter: Vec<Sensitivity>,
     /// The natural frequencies' sensitivities to the section properties (at
@@ -138,6 +155,10 @@ pub fn analyse(case: &Case) -> Result<SensitivityAnalysis, Error> {
             others.push(p.slopes);
         }
     }
+    let divergence = match analysis.divergence.first() {
+        Some(d) => Some(method.divergence(d.speed, &parameters)?),
+        None => None,
+    };
     let mut flutter: Vec<Sensitivity> = parameters
         .iter()
         .enumerate()
@@ -159,6 +180,10 @@ pub fn analyse(case: &Case) -> Result<SensitivityAnalysis, Error> {
                 speed,
                 frequency: dw,
                 normalised: value / point.speed * speed.central(),
+                divergence: divergence.as_ref().map(|d| DivergenceSlope {
+                    derivative: d.slopes[i].0,
+                    normalised: value / d.speed * d.slopes[i].0,
+                }),
             }
         })
         .collect();
@@ -170,6 +195,7 @@ pub fn analyse(case: &Case) -> Result<SensitivityAnalysis, Error> {
         speed: point.speed,
         frequency: point.frequency,
         mode: first.mode,
+        divergence: divergence.map(|d| d.speed),
         flutter,
         natural,
         analysis,
@@ -273,7 +299,7 @@ impl<'p, 'a> Linearisation<'p, 'a> {
     ) -> Result<Refined, AnalysisError> {
         Ok(match self {
             Linearisation::P(d) => {
-                let p = d.refine(point)?;
+                let p = d.refine(point.speed, c64::new(0.0, point.frequency))?;
                 Refined {
                     speed: p.speed,
                     frequency: p.root.value.im,
@@ -288,6 +314,29 @@ impl<'p, 'a> Linearisation<'p, 'a> {
                     slopes: d.slopes(&p, parameters),
                 }
             }
+        })
+    }
+
+    /// The executor's divergence point refined, and dU_D/dθ of `parameters`
+    /// there (the frequency and its slopes are 0). A real root crosses zero,
+    /// λ = 0, where the static stiffness is singular: for the p method
+    /// K − D G_z⁻¹ K_z ([`divergence`]), for the p-k and k methods
+    /// T(0, U) = K − F(0, U) ([`PkDifferentiator::refine_static`]).
+    fn divergence(&self, speed: f64, parameters: &[Parameter]) -> Result<Refined, AnalysisError> {
+        let (speed, slopes) = match self {
+            Linearisation::P(d) => {
+                let p = d.refine_static(speed)?;
+                (p.speed, d.static_slopes(&p, parameters)?)
+            }
+            Linearisation::Pk(d) => {
+                let p = d.refine_static(speed)?;
+                (p.speed, d.static_slopes(&p, parameters))
+            }
+        };
+        Ok(Refined {
+            speed,
+            frequency: 0.0,
+            slopes: slopes.into_iter().map(|du| (du, 0.0)).collect(),
         })
     }
 }
@@ -324,17 +373,18 @@ impl Differentiator<'_, '_> {
     }
 
     /// Newton's method on Re λ(U) = 0 from the executor's flutter point
-    /// (refined there to 1e-7 relative), with the exact ∂λ/∂U.
-    fn refine(&self, point: &FlutterPoint) -> Result<Point, AnalysisError> {
-        let mut speed = point.speed;
-        let mut near = c64::new(0.0, point.frequency);
+    /// (refined there to 1e-7 relative, its root near `near` = iω), with the
+    /// exact ∂λ/∂U.
+    fn refine(&self, speed: f64, near: c64) -> Result<Point, AnalysisError> {
+        let mut speed = speed;
+        let mut near = near;
         for _ in 0..6 {
             let model = self.model(speed)?;
             let root = PencilRoot::nearest(&model, near)?;
             let along = root.derivative(&self.along_sweep(speed)?);
             if along.re == 0.0 {
                 return Err(AnalysisError(
-                    "the flutter root's damping does not change with the sweep variable at the flutter point: its sensitivities are undefined".into(),
+                    "the real part of the root does not change with the sweep variable at the point: its sensitivities are undefined".into(),
                 ));
             }
             let step = -root.value.re / along.re;
@@ -494,37 +544,72 @@ fn natural_frequencies(
     Ok(out)
 }
 
-/// The flutter point of a case (sweep variable, SI) from a full analysis,
-/// refined to Re λ = 0 as [`analyse`] refines it: the function the
+/// Which boundary a point or a central difference is of.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Boundary {
+    /// The first flutter point of the sweep.
+    Flutter,
+    /// The first static divergence point of the sweep.
+    Divergence,
+}
+
+/// The flutter or divergence point of a case (sweep variable, SI) from a
+/// full analysis, refined as [`analyse`] refines it: the function the
 /// sensitivities are the derivatives of, for checks by central differences.
-pub fn flutter_point(case: &Case) -> Result<f64, Error> {
+/// The divergence point comes from the executor's divergence scan alone
+/// (`flutter::divergence`, as `flutter::execute` runs it), without the
+/// flutter sweep it does not depend on.
+pub fn boundary_point(case: &Case, boundary: Boundary) -> Result<f64, Error> {
     let settings = FlutterSettings::of(case)?;
     let states = supported(case, &settings)?;
     let model = Model::new(case)?;
     let problem = FlutterProblem::new(&model, settings)?;
-    let analysis = flutter::execute(&problem)?;
-    let first = analysis
-        .flutter
-        .first()
-        .ok_or_else(|| AnalysisError("no flutter point in the sweep".into()))?;
-    Ok(Linearisation::new(&problem, &states)
-        .point(first, &[])?
-        .speed)
+    let method = Linearisation::new(&problem, &states);
+    match boundary {
+        Boundary::Flutter => {
+            let analysis = flutter::execute(&problem)?;
+            let first = analysis
+                .flutter
+                .first()
+                .ok_or_else(|| AnalysisError("no flutter point in the sweep".into()))?;
+            Ok(method.point(first, &[])?.speed)
+        }
+        Boundary::Divergence => {
+            let s = &problem.settings;
+            let (points, _) = flutter::divergence(
+                &|p| problem.static_stiffness(p),
+                s.from,
+                s.to,
+                s.sweep.points,
+                &|p| problem.schedule.describe(p),
+            );
+            let first = points
+                .first()
+                .ok_or_else(|| AnalysisError("no divergence point in the sweep".into()))?;
+            Ok(method.divergence(first.speed, &[])?.speed)
+        }
+    }
 }
 
 /// The relative step of the `--check` central differences.
 pub const CHECK_STEP: f64 = 1e-4;
 
-/// A central difference of two full analyses, (U_F(θ + h) − U_F(θ − h))/2h
-/// with h = `relative` · |θ| (or `relative` where θ = 0).
-pub fn central_difference(case: &Case, parameter: Parameter, relative: f64) -> Result<f64, Error> {
+/// A central difference of two full analyses, (U(θ + h) − U(θ − h))/2h of
+/// the flutter or divergence point U, with h = `relative` · |θ| (or
+/// `relative` where θ = 0).
+pub fn central_difference(
+    case: &Case,
+    parameter: Parameter,
+    relative: f64,
+    boundary: Boundary,
+) -> Result<f64, Error> {
     let theta = parameter.value(case);
     let h = if theta == 0.0 {
         relative
     } else {
         relative * theta.abs()
     };
-    let up = flutter_point(&parameter.set(case, theta + h))?;
-    let down = flutter_point(&parameter.set(case, theta - h))?;
+    let up = boundary_point(&parameter.set(case, theta + h), boundary)?;
+    let down = boundary_point(&parameter.set(case, theta - h), boundary)?;
     Ok((up - down) / (2.0 * h))
 }

@@ -12,6 +12,11 @@
 //! coefficients (forward-mode, `aero::strip::section_coefficients_dual`),
 //! and the dependence of C(k) on k through dC/dk in closed form
 //! (`aero::theodorsen::theodorsen_derivative`).
+//!
+//! At ω = 0 the same matrix is the static one, T(0, U) = K − F(0, U) with
+//! C(0) = 1: static divergence is the airspeed U_D where its real
+//! eigenvalue μ nearest zero vanishes, and along det T(0, U_D(θ), θ) = 0
+//!   dU_D/dθ = −(yᴴ ∂T(0)/∂θ x)/(yᴴ ∂T(0)/∂U x).
 
 use super::eigenvalue::{dot, nearest_index};
 use super::{Parameter, Property};
@@ -160,42 +165,12 @@ impl PkDifferentiator<'_, '_> {
 
     /// (dU_F/dθ, dω_F/dθ) of every parameter.
     pub fn slopes(&self, p: &PkPoint, parameters: &[Parameter]) -> Vec<(f64, f64)> {
-        let model = self.problem.model;
-        let n = p.right.len();
-        let omega = p.frequency;
         let (aw, au) = p.along;
         let det = aw.re * au.im - au.re * aw.im;
         parameters
             .iter()
             .map(|parameter| {
-                let dt: Mat<c64> = match *parameter {
-                    Parameter::AirDensity => {
-                        negate(&self.force_derivative(omega, p.speed, Seed::Density))
-                    }
-                    Parameter::Section { segment, property } => match property.structural() {
-                        Some(sp) => {
-                            let d = Structure::derivative(
-                                &model.integrator,
-                                model.basis,
-                                0.0,
-                                segment,
-                                sp,
-                            );
-                            Mat::from_fn(n, n, |i, j| {
-                                c64::new(d.stiffness[(i, j)] - omega * omega * d.mass[(i, j)], 0.0)
-                            })
-                        }
-                        None if property == Property::Chord => {
-                            let f = self.force_derivative(omega, p.speed, Seed::HalfChord(segment));
-                            Mat::from_fn(n, n, |i, j| -0.5 * f[(i, j)])
-                        }
-                        None => negate(&self.force_derivative(
-                            omega,
-                            p.speed,
-                            Seed::ElasticAxis(segment),
-                        )),
-                    },
-                };
+                let dt = self.t_derivative(*parameter, p.frequency, p.speed);
                 let c = form(&p.left, &dt, &p.right);
                 let dw = (-c.re * au.im + c.im * au.re) / det;
                 let du = (-aw.re * c.im + aw.im * c.re) / det;
@@ -203,6 +178,80 @@ impl PkDifferentiator<'_, '_> {
             })
             .collect()
     }
+
+    /// ∂T/∂θ = ∂K − ω²∂M − ∂F/∂θ at (ω, U).
+    fn t_derivative(&self, parameter: Parameter, omega: f64, speed: f64) -> Mat<c64> {
+        let model = self.problem.model;
+        let n = model.basis.size();
+        match parameter {
+            Parameter::AirDensity => negate(&self.force_derivative(omega, speed, Seed::Density)),
+            Parameter::Section { segment, property } => match property.structural() {
+                Some(sp) => {
+                    let d = Structure::derivative(&model.integrator, model.basis, 0.0, segment, sp);
+                    Mat::from_fn(n, n, |i, j| {
+                        c64::new(d.stiffness[(i, j)] - omega * omega * d.mass[(i, j)], 0.0)
+                    })
+                }
+                None if property == Property::Chord => {
+                    let f = self.force_derivative(omega, speed, Seed::HalfChord(segment));
+                    Mat::from_fn(n, n, |i, j| -0.5 * f[(i, j)])
+                }
+                None => negate(&self.force_derivative(omega, speed, Seed::ElasticAxis(segment))),
+            },
+        }
+    }
+
+    /// Newton's method on μ(U) = 0, μ the real eigenvalue nearest zero of
+    /// the static matrix T(0, U) = K − F(0, U) (the divergence condition
+    /// det T(0, U) = 0; C(0) = 1), from the executor's divergence point,
+    /// with ∂μ/∂U = yᴴ ∂T/∂U x / (yᴴx), ∂T/∂U = −∂F(0, U)/∂U.
+    pub fn refine_static(&self, speed: f64) -> Result<StaticPoint, AnalysisError> {
+        let mut speed = speed;
+        let s = self.structure(speed);
+        for iteration in 0..8 {
+            let t = self.t(0.0, speed, &s)?;
+            let (mu, x, y) = null_pair(&t)?;
+            let fu = self.force_derivative(0.0, speed, Seed::Speed);
+            let along = -form(&y, &fu, &x);
+            let scale = dot(&y, &x);
+            if (along / scale).re == 0.0 {
+                return Err(AnalysisError(
+                    "the static stiffness's eigenvalue does not change with the airspeed at the divergence point: its sensitivities are undefined".into(),
+                ));
+            }
+            let du = -mu.re / (along / scale).re;
+            if du.abs() <= 1e-13 * speed || iteration == 7 {
+                return Ok(StaticPoint {
+                    speed,
+                    right: x,
+                    left: y,
+                    along,
+                });
+            }
+            speed += du;
+        }
+        unreachable!("the loop returns on its last iteration")
+    }
+
+    /// dU_D/dθ = −(yᴴ ∂T(0)/∂θ x)/(yᴴ ∂T(0)/∂U x) of every parameter.
+    pub fn static_slopes(&self, p: &StaticPoint, parameters: &[Parameter]) -> Vec<f64> {
+        parameters
+            .iter()
+            .map(|parameter| {
+                let dt = self.t_derivative(*parameter, 0.0, p.speed);
+                -(form(&p.left, &dt, &p.right) / p.along).re
+            })
+            .collect()
+    }
+}
+
+/// The refined divergence point of the harmonic method and its eigenvectors.
+pub(super) struct StaticPoint {
+    pub speed: f64,
+    right: Vec<c64>,
+    left: Vec<c64>,
+    /// yᴴ ∂T(0)/∂U x.
+    along: c64,
 }
 
 fn negate(m: &Mat<c64>) -> Mat<c64> {
