@@ -235,6 +235,21 @@ class Sensitivity:
     def d_frequency_rad_s(self) -> _Array1: ...
     @property
     def one_sided(self) -> list[bool]: ...
+    @property
+    def divergence_speed(self) -> float | None:
+        """The first divergence point of the sweep (as ``flutter_speed``), if any."""
+    @property
+    def divergence_normalised(self) -> _Array1 | None:
+        """θ/U_D · dU_D/dθ, where the sweep has a divergence point."""
+    @property
+    def d_divergence_speed(self) -> _Array1 | None:
+        """dU_D/dθ, SI, where the sweep has a divergence point."""
+    @property
+    def restabilises(self) -> float | None:
+        """Where the flutter mode restabilises (a hump), if it does."""
+    @property
+    def hump_closure(self) -> _Array1 | None:
+        """Δθ (SI) estimated to close the hump, where there is one."""
     def to_dict(self) -> dict[str, Any]:
         """``aeroflutter sensitivity --json``."""
     def plot(self, path: str | os.PathLike[str]) -> None:

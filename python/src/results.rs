@@ -667,6 +667,21 @@ pub struct Sensitivity {
     /// Where the boundary has a kink (two crossings meet): the slope is one-sided.
     #[pyo3(get)]
     one_sided: Vec<bool>,
+    /// The first divergence point of the sweep (as `flutter_speed`), if any.
+    #[pyo3(get)]
+    divergence_speed: Option<f64>,
+    /// θ/U_D · dU_D/dθ, where the sweep has a divergence point: shape (parameters,).
+    #[pyo3(get)]
+    divergence_normalised: Option<Py<PyArray1<f64>>>,
+    /// dU_D/dθ, SI, where the sweep has a divergence point: shape (parameters,).
+    #[pyo3(get)]
+    d_divergence_speed: Option<Py<PyArray1<f64>>>,
+    /// Where the flutter mode restabilises (a hump; as `flutter_speed`), if it does.
+    #[pyo3(get)]
+    restabilises: Option<f64>,
+    /// Δθ (SI) estimated to close the hump, where there is one: shape (parameters,).
+    #[pyo3(get)]
+    hump_closure: Option<Py<PyArray1<f64>>>,
     case: Case,
     analysis: aeroflutter::sensitivity::SensitivityAnalysis,
     document: Value,
@@ -685,6 +700,10 @@ impl Sensitivity {
         let column = |f: fn(&report::sensitivity::SensitivityEntry) -> f64| {
             vector(py, e.iter().map(f).collect())
         };
+        let divergence = |f: fn(&report::sensitivity::SensitivityEntry) -> Option<f64>| {
+            doc.divergence_speed
+                .map(|_| vector(py, e.iter().map(|x| f(x).unwrap_or(f64::NAN)).collect()))
+        };
         Ok(Sensitivity {
             method: doc.method.to_string(),
             flutter_speed: doc.flutter_speed,
@@ -697,6 +716,18 @@ impl Sensitivity {
             d_speed: column(|x| x.d_speed),
             d_frequency_rad_s: column(|x| x.d_frequency_rad_s),
             one_sided: e.iter().map(|x| x.one_sided).collect(),
+            divergence_speed: doc.divergence_speed,
+            divergence_normalised: divergence(|x| x.divergence_normalised),
+            d_divergence_speed: divergence(|x| x.d_divergence_speed),
+            restabilises: doc.restabilises,
+            hump_closure: doc.restabilises.map(|_| {
+                vector(
+                    py,
+                    e.iter()
+                        .map(|x| x.hump_closure.unwrap_or(f64::NAN))
+                        .collect(),
+                )
+            }),
             case,
             analysis,
             document,

@@ -179,12 +179,26 @@ def test_sensitivities_equal_the_cli(tmp_path):
     assert list(s.normalised) == [e["normalised"] for e in cli["sensitivities"]]
     stiffness = sum(v for v, p in zip(s.normalised, s.properties) if p in ("ei", "gj"))
     assert abs(stiffness - 0.5) < 1e-9
+    # The shipped Goland sweep (to 250 m/s) has no divergence point.
+    assert s.divergence_speed is None and s.divergence_normalised is None
     s.plot(tmp_path / "py.svg")
     run_cli("sensitivity", str(GOLAND), "--method", "wagner-p", "--plot", str(tmp_path / "cli.svg"))
     assert (tmp_path / "py.svg").read_bytes() == (tmp_path / "cli.svg").read_bytes()
     with pytest.raises(aeroflutter.InputError) as caught:
         aeroflutter.sensitivity(aeroflutter.load(GOLAND), method="pitt-peters-p")
     assert caught.value.key == "method"
+
+
+def test_divergence_sensitivities_equal_the_cli():
+    """Where the sweep has a divergence point (the NREL 5 MW blade), its
+    sensitivities are arrays beside the flutter ones, as in the CLI's JSON."""
+    nrel = CASES / "nrel-5mw.toml"
+    s = aeroflutter.sensitivity(aeroflutter.load(nrel))
+    cli = cli_json("sensitivity", str(nrel))
+    assert s.divergence_speed == cli["divergence_speed"]
+    rows = cli["sensitivities"]
+    assert list(s.divergence_normalised) == [e["divergence_normalised"] for e in rows]
+    assert list(s.d_divergence_speed) == [e["d_divergence_speed"] for e in rows]
 
 
 def test_plots_are_the_cli_svg(tmp_path):

@@ -49,10 +49,18 @@ pub fn table(case: &Case, s: &SensitivityAnalysis, checks: &[Check]) -> String {
             display_speed(s.variable, d)
         );
     }
+    if let Some(r) = s.restabilises {
+        let _ = writeln!(
+            out,
+            "hump: mode {} restabilises at {name} = {:.4} {unit}; a change of θ past the column `hump closes at` closes it, and the flutter point jumps (the slopes hold only well inside it)",
+            s.mode,
+            display_speed(s.variable, r)
+        );
+    }
     let divergence = s.divergence.is_some();
     let _ = writeln!(
         out,
-        "{:>4}  {:<26} {:>12} {:>12} {:>14} {:>14}{}{}{}",
+        "{:>4}  {:<26} {:>12} {:>12} {:>14} {:>14}{}{}{}{}",
         "rank",
         "parameter",
         "value (SI)",
@@ -65,6 +73,11 @@ pub fn table(case: &Case, s: &SensitivityAnalysis, checks: &[Check]) -> String {
                 "θ/U_D·dU_D/dθ",
                 format!("dU_D/dθ ({unit})")
             )
+        } else {
+            String::new()
+        },
+        if s.restabilises.is_some() {
+            format!(" {:>17}", "hump closes at")
         } else {
             String::new()
         },
@@ -118,9 +131,28 @@ pub fn table(case: &Case, s: &SensitivityAnalysis, checks: &[Check]) -> String {
                 )
             })
             .unwrap_or_default();
+        let hump = e
+            .hump_closure
+            .map(|d| {
+                if e.value == 0.0 {
+                    format!(" {:>17}", format!("Δθ = {d:+.3e}"))
+                } else {
+                    format!(
+                        " {:>17}",
+                        format!("Δθ/θ = {:+.3} %", 100.0 * d / e.value.abs())
+                    )
+                }
+            })
+            .unwrap_or_else(|| {
+                if s.restabilises.is_some() {
+                    format!(" {:>17}", "-")
+                } else {
+                    String::new()
+                }
+            });
         let _ = writeln!(
             out,
-            "{:>4}  {:<26} {:>12.5e} {:>12.5} {slope} {:>14.5e}{diverge}{check}",
+            "{:>4}  {:<26} {:>12.5e} {:>12.5} {slope} {:>14.5e}{diverge}{hump}{check}",
             i + 1,
             e.parameter.name(),
             e.value,
@@ -151,7 +183,7 @@ pub fn table(case: &Case, s: &SensitivityAnalysis, checks: &[Check]) -> String {
 /// The CSV of every sensitivity (SI; dU/dθ in the sweep variable's SI unit).
 pub fn csv(s: &SensitivityAnalysis) -> String {
     let mut out = String::from(
-        "parameter,segment,property,value,normalised,d_speed_d_theta,d_speed_d_theta_increase,d_speed_d_theta_decrease,d_frequency_d_theta,divergence_normalised,d_divergence_speed_d_theta\n",
+        "parameter,segment,property,value,normalised,d_speed_d_theta,d_speed_d_theta_increase,d_speed_d_theta_decrease,d_frequency_d_theta,divergence_normalised,d_divergence_speed_d_theta,hump_closure\n",
     );
     for e in &s.flutter {
         let (segment, property) = match e.parameter {
@@ -164,13 +196,14 @@ pub fn csv(s: &SensitivityAnalysis) -> String {
             Slope::Smooth(d) => (d, d),
             Slope::OneSided { increase, decrease } => (increase, decrease),
         };
+        let hump = e.hump_closure.map(|d| format!("{d:e}")).unwrap_or_default();
         let (dn, dd) = e
             .divergence
             .map(|d| (format!("{:e}", d.normalised), format!("{:e}", d.derivative)))
             .unwrap_or_default();
         let _ = writeln!(
             out,
-            "{},{segment},{property},{:e},{:e},{:e},{inc:e},{dec:e},{:e},{dn},{dd}",
+            "{},{segment},{property},{:e},{:e},{:e},{inc:e},{dec:e},{:e},{dn},{dd},{hump}",
             e.parameter.name(),
             e.value,
             e.normalised,
@@ -192,6 +225,8 @@ pub struct SensitivityDocument<'a> {
     pub mode: usize,
     /// The first divergence point of the sweep (as `flutter_speed`), if any.
     pub divergence_speed: Option<f64>,
+    /// Where the flutter mode restabilises (a hump; as `flutter_speed`), if it does.
+    pub restabilises: Option<f64>,
     pub sensitivities: Vec<SensitivityEntry>,
     pub natural_frequencies: Vec<FrequencyEntry>,
 }
@@ -220,6 +255,8 @@ pub struct SensitivityEntry {
     pub d_divergence_speed: Option<f64>,
     /// dU_D/dθ from two full analyses, where a check was asked for.
     pub divergence_central_difference: Option<f64>,
+    /// Δθ (SI) estimated to close the hump, where the crossing is one.
+    pub hump_closure: Option<f64>,
 }
 
 #[derive(Serialize)]
@@ -260,6 +297,7 @@ impl<'a> SensitivityDocument<'a> {
                     divergence_normalised: e.divergence.map(|d| d.normalised),
                     d_divergence_speed: e.divergence.map(|d| d.derivative),
                     divergence_central_difference: check.and_then(|c| c.divergence),
+                    hump_closure: e.hump_closure,
                 }
             })
             .collect();
@@ -270,6 +308,7 @@ impl<'a> SensitivityDocument<'a> {
             flutter_frequency_rad_s: s.frequency,
             mode: s.mode,
             divergence_speed: s.divergence,
+            restabilises: s.restabilises,
             sensitivities,
             natural_frequencies: s
                 .natural

@@ -18,6 +18,7 @@
 
 mod divergence;
 mod eigenvalue;
+mod hump;
 pub mod parameter;
 mod pk_method;
 
@@ -77,6 +78,10 @@ pub struct Sensitivity {
     pub normalised: f64,
     /// The slope of the divergence point, where the sweep has one.
     pub divergence: Option<DivergenceSlope>,
+    /// Where the flutter crossing is a hump ([`SensitivityAnalysis::restabilises`]):
+    /// the change Δθ (SI, signed) estimated to close it, past which the
+    /// crossing disappears and `speed` no longer describes U_F.
+    pub hump_closure: Option<f64>,
 }
 
 /// The sensitivity of the divergence point U_D to one parameter.
@@ -113,6 +118,9 @@ pub struct SensitivityAnalysis {
     /// The first divergence point of the sweep refined to a zero real root
     /// (sweep variable, SI), where there is one.
     pub divergence: Option<f64>,
+    /// Where the flutter mode returns to stability after the flutter point
+    /// (a hump; sweep variable, SI, refined as the flutter point), if it does.
+    pub restabilises: Option<f64>,
     /// Every parameter, sorted by |normalised| (largest first).
     pub flutter: Vec<Sensitivity>,
     /// The natural frequencies' sensitivities to the section properties (at
@@ -159,6 +167,11 @@ pub fn analyse(case: &Case) -> Result<SensitivityAnalysis, Error> {
         Some(d) => Some(method.divergence(d.speed, &parameters)?),
         None => None,
     };
+    // The flutter mode restabilising: a hump, whose closure bounds the slopes.
+    // A refinement that fails or lands elsewhere leaves the point unflagged.
+    let hump = hump::restabilisation(&analysis, &first)
+        .and_then(|guess| method.point(&guess, &parameters).ok())
+        .filter(|p| p.speed > point.speed * (1.0 + COINCIDENT));
     let mut flutter: Vec<Sensitivity> = parameters
         .iter()
         .enumerate()
@@ -184,6 +197,9 @@ pub fn analyse(case: &Case) -> Result<SensitivityAnalysis, Error> {
                     derivative: d.slopes[i].0,
                     normalised: value / d.speed * d.slopes[i].0,
                 }),
+                hump_closure: hump
+                    .as_ref()
+                    .and_then(|h| hump::closure(h.speed - point.speed, du, h.slopes[i].0)),
             }
         })
         .collect();
@@ -196,6 +212,7 @@ pub fn analyse(case: &Case) -> Result<SensitivityAnalysis, Error> {
         frequency: point.frequency,
         mode: first.mode,
         divergence: divergence.map(|d| d.speed),
+        restabilises: hump.map(|h| h.speed),
         flutter,
         natural,
         analysis,
