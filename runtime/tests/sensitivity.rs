@@ -70,48 +70,130 @@ fn check_divergence(c: &Case, s: &SensitivityAnalysis) {
     }
 }
 
-/// Σ θ/U·dU/dθ over a set of properties (every segment) and keys.
-fn total(s: &SensitivityAnalysis, properties: &[Property], density: bool) -> f64 {
+/// Which sums of normalised sensitivities a scaling law is about.
+#[derive(Clone, Copy, PartialEq)]
+enum Group {
+    Stiffness,
+    Mass,
+    /// The speed key that is not the sweep variable (a rotor's U∞ or Ω0).
+    Speed,
+}
+
+fn group(p: Parameter) -> Option<Group> {
+    match p {
+        Parameter::Section { property, .. } => match property {
+            Property::Ei | Property::Gj => Some(Group::Stiffness),
+            Property::MassPerLength | Property::PolarInertia => Some(Group::Mass),
+            _ => None,
+        },
+        Parameter::AirDensity => Some(Group::Mass),
+        Parameter::ForwardSpeed | Parameter::RotorSpeed => Some(Group::Speed),
+        Parameter::AspectRatio => None,
+    }
+}
+
+/// Σ θ/U·dU/dθ over a group, of the flutter point or the divergence point.
+fn total(s: &SensitivityAnalysis, g: Group, divergence: bool) -> f64 {
     s.flutter
         .iter()
-        .filter(|e| match e.parameter {
-            Parameter::Section { property, .. } => properties.contains(&property),
-            Parameter::AirDensity => density,
+        .filter(|e| group(e.parameter) == Some(g))
+        .map(|e| {
+            if divergence {
+                e.divergence.expect("a divergence slope").normalised
+            } else {
+                e.normalised
+            }
         })
-        .map(|e| e.normalised)
         .sum()
 }
 
-/// Scaling every stiffness by α scales the flutter speed (and Ω) by √α;
-/// scaling every mass, inertia and the air density by α scales it by
-/// 1/√α (time scales as √(mass/stiffness), and the aerodynamic and
-/// centrifugal loads keep their ratio): the normalised sensitivities sum to
-/// +½ and −½.
-/// The same holds for the divergence point, where there is one.
+/// Scaling every stiffness by α scales time by 1/√α: the same motion
+/// happens with every speed (the sweep variable and the other speed key, a
+/// rotor's U∞ or Ω0) times √α. Scaling every mass, inertia and the air
+/// density by α scales them by 1/√α (the aerodynamic and centrifugal loads
+/// keep their ratio). So Σ stiffness + ½ Σ speed = +½ and
+/// Σ mass − ½ Σ speed = −½ (the speed key is 0 in hover and on a wing), for
+/// the flutter point and the divergence point alike.
 fn scaling_laws(s: &SensitivityAnalysis) {
-    let stiffness = total(s, &[Property::Ei, Property::Gj], false);
-    let mass = total(s, &[Property::MassPerLength, Property::PolarInertia], true);
-    assert!((stiffness - 0.5).abs() < 1e-9, "Σ stiffness {stiffness}");
-    assert!((mass + 0.5).abs() < 1e-9, "Σ mass {mass}");
-    if s.divergence.is_some() {
-        let sum = |properties: &[Property], density: bool| -> f64 {
-            s.flutter
-                .iter()
-                .filter(|e| match e.parameter {
-                    Parameter::Section { property, .. } => properties.contains(&property),
-                    Parameter::AirDensity => density,
-                })
-                .map(|e| e.divergence.expect("a divergence slope").normalised)
-                .sum()
-        };
-        let stiffness = sum(&[Property::Ei, Property::Gj], false);
-        let mass = sum(&[Property::MassPerLength, Property::PolarInertia], true);
+    let points = if s.divergence.is_some() {
+        vec![false, true]
+    } else {
+        vec![false]
+    };
+    for divergence in points {
+        let speed = total(s, Group::Speed, divergence);
+        let stiffness = total(s, Group::Stiffness, divergence) + 0.5 * speed;
+        let mass = total(s, Group::Mass, divergence) - 0.5 * speed;
         assert!(
             (stiffness - 0.5).abs() < 1e-9,
-            "divergence: Σ stiffness {stiffness}"
+            "{divergence}: Σ stiffness {stiffness}"
         );
-        assert!((mass + 0.5).abs() < 1e-9, "divergence: Σ mass {mass}");
+        assert!((mass + 0.5).abs() < 1e-9, "{divergence}: Σ mass {mass}");
     }
+}
+
+/// The sensitivities of `parameters` (and the largest `top` others)
+/// against central differences, of the flutter and the divergence point.
+fn check_some(c: &Case, s: &SensitivityAnalysis, parameters: &[Parameter], top: usize) {
+    let chosen = s
+        .flutter
+        .iter()
+        .enumerate()
+        .filter(|(i, e)| *i < top || parameters.contains(&e.parameter));
+    for (_, e) in chosen {
+        let fd = central_difference(c, e.parameter, STEP, Boundary::Flutter).unwrap();
+        agree(e.parameter, e.value, s.speed, e.speed.central(), fd);
+        if let (Some(u), Some(d)) = (s.divergence, e.divergence) {
+            let fd = central_difference(c, e.parameter, STEP, Boundary::Divergence).unwrap();
+            agree(e.parameter, e.value, u, d.derivative, fd);
+        }
+    }
+}
+
+/// A rotor in forward flight swept over U∞ at its nominal Ω0 (the Couch
+/// blade of Table 5.10): Ω0 is a parameter. Its blocks are not homogeneous
+/// in one speed, so their derivatives along (u₀, u₁) are the polar forms;
+/// checked against central differences and the scaling laws with Ω0.
+#[test]
+fn couch_forward_flight_rotor_speed_matches_central_differences_and_scaling() {
+    let c = shipped("couch-forward-flight.toml", &[]);
+    let s = sensitivity::analyse(&c).expect("the sensitivities");
+    assert!(s
+        .flutter
+        .iter()
+        .any(|e| e.parameter == Parameter::RotorSpeed));
+    scaling_laws(&s);
+    check_some(&c, &s, &[Parameter::RotorSpeed, Parameter::AirDensity], 2);
+}
+
+/// A rotor-speed sweep with a forward speed U∞ = 5 m/s (the NREL blade):
+/// U∞ is a parameter, and Ω is differentiated along the speed field
+/// (r_root, L) with the centrifugal ∂K/∂Ω.
+#[test]
+fn nrel_with_forward_speed_matches_central_differences_and_scaling() {
+    let c = shipped("nrel-5mw.toml", &["analysis.forward_speed=5.0"]);
+    let s = sensitivity::analyse(&c).expect("the sensitivities");
+    scaling_laws(&s);
+    check_some(&c, &s, &[Parameter::ForwardSpeed, Parameter::AirDensity], 2);
+}
+
+/// wagner-p with the 3-D lift slope of eq. 2-15 (AR = 6.667): the aspect
+/// ratio is a parameter (dC_Lα/dAR in closed form, the blocks affine in C_Lα).
+#[test]
+fn goland_aspect_ratio_matches_central_differences() {
+    let c = shipped(
+        "goland.toml",
+        &[
+            "analysis.method=\"wagner-p\"",
+            "analysis.aspect_ratio=6.667",
+        ],
+    );
+    let s = check_all(&c);
+    assert!(s
+        .flutter
+        .iter()
+        .any(|e| e.parameter == Parameter::AspectRatio));
+    scaling_laws(&s);
 }
 
 #[test]
@@ -198,6 +280,7 @@ fn goland_divergence_matches_closed_form_and_central_differences() {
                     Property::ElasticAxis => -0.5 * a / (a + 0.5),
                     _ => 0.0,
                 },
+                other => panic!("{} is not a key of this wing", other.name()),
             };
             let got = e.divergence.expect("a divergence slope").normalised;
             assert!(

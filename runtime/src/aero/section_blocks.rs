@@ -50,6 +50,8 @@ pub(crate) enum SectionInput {
     HalfChord,
     /// a, half chords aft of mid-chord.
     ElasticAxis,
+    /// C_Lα, 1/rad (the 3-D lift slope of eq. 2-15; it enters ĉ too).
+    LiftSlope,
 }
 
 /// A value and its derivative (forward-mode differentiation of a coefficient).
@@ -163,13 +165,10 @@ impl Block {
         let rho = var(p.rho, SectionInput::Density);
         let b = var(p.b, SectionInput::HalfChord);
         let a = var(p.a, SectionInput::ElasticAxis);
-        let (cla, kappa, one) = (
-            Dual::constant(p.cla),
-            Dual::constant(p.kappa),
-            Dual::constant(1.0),
-        );
+        let cla = var(p.cla, SectionInput::LiftSlope);
+        let (kappa, one) = (Dual::constant(p.kappa), Dual::constant(1.0));
         let nc = PI * rho * b * b;
-        let chat = Dual::constant(0.5 * (p.cla / PI - 1.0)) - a;
+        let chat = (0.5 / PI) * cla - Dual::constant(0.5) - a;
         let arm = b * (a + Dual::constant(0.5));
         let circ = cla * rho * b;
         match self {

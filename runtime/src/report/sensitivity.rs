@@ -186,12 +186,12 @@ pub fn csv(s: &SensitivityAnalysis) -> String {
         "parameter,segment,property,value,normalised,d_speed_d_theta,d_speed_d_theta_increase,d_speed_d_theta_decrease,d_frequency_d_theta,divergence_normalised,d_divergence_speed_d_theta,hump_closure\n",
     );
     for e in &s.flutter {
-        let (segment, property) = match e.parameter {
-            Parameter::Section { segment, property } => {
-                ((segment + 1).to_string(), property.key().to_string())
-            }
-            Parameter::AirDensity => (String::new(), "air.density".into()),
-        };
+        let segment = e
+            .parameter
+            .segment()
+            .map(|s| s.to_string())
+            .unwrap_or_default();
+        let property = e.parameter.key();
         let (inc, dec) = match e.speed {
             Slope::Smooth(d) => (d, d),
             Slope::OneSided { increase, decrease } => (increase, decrease),
@@ -273,10 +273,7 @@ impl<'a> SensitivityDocument<'a> {
             .flutter
             .iter()
             .map(|e| {
-                let (segment, property) = match e.parameter {
-                    Parameter::Section { segment, property } => (Some(segment + 1), property.key()),
-                    Parameter::AirDensity => (None, "air.density"),
-                };
+                let (segment, property) = (e.parameter.segment(), e.parameter.key());
                 let check = checks.iter().find(|c| c.parameter == e.parameter);
                 let (one_sided, inc, dec) = match e.speed {
                     Slope::Smooth(d) => (false, d, d),

@@ -21,10 +21,11 @@ mod eigenvalue;
 mod hump;
 pub mod parameter;
 mod pk_method;
+mod scalar;
 
 pub use parameter::{Parameter, Property};
 
-use crate::aero::finite_state::{self, SectionStates, DEGREES};
+use crate::aero::finite_state::{SectionStates, DEGREES};
 use crate::aero::section_blocks::{self, SectionInput};
 use crate::aero::{peters_2d, wagner, StateSpace, Theory};
 use crate::case::{Case, FlutterSettings, Kind, Method, SweepVariable, TheorySettings};
@@ -32,7 +33,7 @@ use crate::error::{AnalysisError, Error, InputError};
 use crate::flutter::{self, FlutterAnalysis};
 use crate::model::Model;
 use crate::modes::natural_modes;
-use crate::operating::Operating;
+use crate::operating::{Operating, SpeedField};
 use crate::problem::FlutterProblem;
 use crate::solver::{FlutterPoint, Plant};
 use crate::structure::Structure;
@@ -228,8 +229,9 @@ enum Support {
 }
 
 /// What the sensitivities support: the finite-state theories (p method) on
-/// the full model, swept over airspeed or, in hover, rotor speed, and
-/// theodorsen-pk and theodorsen-k on a wing; no structural damping. Bad input otherwise.
+/// the full model, over any sweep variable (the blocks' derivatives along
+/// the speed field, [`scalar`]), and theodorsen-pk and theodorsen-k on a
+/// wing; no structural damping. Bad input otherwise.
 fn supported(case: &Case, settings: &FlutterSettings) -> Result<Support, InputError> {
     let refuse = |key: &str, why: String| InputError::new(&case.file, Some(key), None, why);
     let wing = matches!(case.kind, Kind::Wing);
@@ -274,14 +276,6 @@ fn supported(case: &Case, settings: &FlutterSettings) -> Result<Support, InputEr
         return Err(refuse(
             "structure.damping",
             "sensitivities are implemented without structural damping (its modal form changes with every property); set it to 0".into(),
-        ));
-    }
-    let hover =
-        settings.sweep.variable == SweepVariable::RotorSpeed && settings.forward_speed == 0.0;
-    if settings.sweep.variable != SweepVariable::Airspeed && !hover {
-        return Err(refuse(
-            "sweep.variable",
-            "sensitivities are implemented for airspeed sweeps and rotor-speed sweeps in hover (analysis.forward_speed = 0)".into(),
         ));
     }
     Ok(support)
@@ -432,51 +426,37 @@ impl Differentiator<'_, '_> {
             .collect()
     }
 
-    /// The aerodynamic blocks alone (an empty structure) at a sweep parameter.
-    fn aero_alone(&self, speed: f64, add: finite_state::AddBlock) -> StateSpace {
-        let model = self.problem.model;
-        let case = model.case;
-        let n = model.basis.size();
-        let empty = Structure {
-            basis: model.basis,
-            mass: Mat::zeros(n, n),
-            stiffness: Mat::zeros(n, n),
-        };
-        finite_state::state_space_with(
-            add,
-            &empty,
-            &model.integrator,
-            case.air_density,
-            self.at(speed).speed_field(&case.span),
-            self.states,
-            model.basis.nt,
-        )
+    /// The speed field at a sweep parameter.
+    fn field(&self, speed: f64) -> SpeedField {
+        self.at(speed).speed_field(&self.problem.model.case.span)
     }
 
-    /// ∂(model)/∂U along the sweep: the aerodynamic blocks grow as Uᵖ
-    /// ([`DEGREES`]: a wing in U∞, a rotor in hover in Ω); a rotor's K
-    /// adds its centrifugal ∂K/∂Ω.
+    /// ∂(model)/∂U along the sweep: the aerodynamic blocks along the speed
+    /// field's direction ([`scalar`]: a wing's U∞ moves u₀; Ω moves u₀ by
+    /// r_root and u₁ by L; a rotor's U∞ moves u₀), and a rotor-speed sweep's
+    /// centrifugal ∂K/∂Ω.
     fn along_sweep(&self, speed: f64) -> Result<StateSpace, AnalysisError> {
+        let rotor = self.problem.settings.sweep.variable == SweepVariable::RotorSpeed;
+        Ok(if rotor {
+            self.along_rotor_speed(speed)
+        } else {
+            self.along_field(self.field(speed), SpeedField { u0: 1.0, u1: 0.0 })
+        })
+    }
+
+    /// ∂(model)/∂Ω: the speed field (r_root, L) and the centrifugal ∂K/∂Ω.
+    fn along_rotor_speed(&self, speed: f64) -> StateSpace {
         let model = self.problem.model;
-        let add =
-            |block: section_blocks::Block, lag: usize, inputs: &[_], out: &mut Mat<f64>, at| {
-                model
-                    .integrator
-                    .block(&model.basis, lag, block.kernel(), inputs, out, at);
-            };
-        // Each block is homogeneous of its degree p in the speed: ∂/∂U = p/U.
-        let mut d = self
-            .aero_alone(speed, &add)
-            .scaled(&DEGREES, |p| f64::from(p) / speed);
-        let at = self.at(speed);
-        if at.rotor_speed != 0.0
-            && self.problem.settings.sweep.variable == SweepVariable::RotorSpeed
-        {
-            let dk =
-                Structure::rotor_speed_derivative(&model.integrator, model.basis, at.rotor_speed);
-            d.k = &d.k + &dk;
-        }
-        Ok(d)
+        let span = &model.case.span;
+        let delta = SpeedField {
+            u0: span.root,
+            u1: span.length(),
+        };
+        let mut d = self.along_field(self.field(speed), delta);
+        let omega = self.at(speed).rotor_speed;
+        let dk = Structure::rotor_speed_derivative(&model.integrator, model.basis, omega);
+        d.k = &d.k + &dk;
+        d
     }
 
     /// ∂(model)/∂θ at a sweep parameter.
@@ -485,7 +465,7 @@ impl Differentiator<'_, '_> {
         let segments = model.case.span.segments.len();
         let aero = |range: std::ops::Range<usize>, wrt: SectionInput, factor: f64| {
             let add = section_blocks::derivative(&model.integrator, &model.basis, range, wrt);
-            let d = self.aero_alone(speed, &add);
+            let d = self.aero_on(self.field(speed), &add, self.states);
             if factor != 1.0 {
                 d.scaled(&DEGREES, |_| factor)
             } else {
@@ -494,6 +474,16 @@ impl Differentiator<'_, '_> {
         };
         match parameter {
             Parameter::AirDensity => aero(0..segments, SectionInput::Density, 1.0),
+            Parameter::ForwardSpeed => {
+                self.along_field(self.field(speed), SpeedField { u0: 1.0, u1: 0.0 })
+            }
+            Parameter::RotorSpeed => self.along_rotor_speed(speed),
+            // dC_Lα/dAR × ∂/∂C_Lα.
+            Parameter::AspectRatio => {
+                let a = model.case.analysis.aspect_ratio.unwrap_or(f64::NAN);
+                let f = scalar::lift_slope_derivative(a);
+                aero(0..segments, SectionInput::LiftSlope, f)
+            }
             Parameter::Section { segment, property } => match property.structural() {
                 Some(p) => {
                     let s = Structure::derivative(

@@ -1,7 +1,7 @@
 //! The inputs a flutter point is differentiated with respect to: a section
 //! property of one segment, or a scalar key of the case.
 
-use crate::case::Case;
+use crate::case::{Case, Kind, Method, SweepVariable};
 use crate::structure::StructuralProperty;
 
 /// A section property of a segment.
@@ -60,6 +60,12 @@ pub enum Parameter {
     Section { segment: usize, property: Property },
     /// `air.density`.
     AirDensity,
+    /// `analysis.forward_speed`, U∞ (m/s) of a rotor-speed sweep of a rotor.
+    ForwardSpeed,
+    /// `structure.rotor_speed_rpm`, Ω0 of a forward-speed sweep (SI: rad/s).
+    RotorSpeed,
+    /// `analysis.aspect_ratio` of wagner-p (the 3-D lift slope of eq. 2-15), where given.
+    AspectRatio,
 }
 
 impl Parameter {
@@ -69,7 +75,27 @@ impl Parameter {
             Parameter::Section { segment, property } => {
                 format!("segment {} {}", segment + 1, property.key())
             }
-            Parameter::AirDensity => "air.density".into(),
+            _ => self.key().into(),
+        }
+    }
+
+    /// The case key: the property's for a section property (see `segment`),
+    /// the dotted key of a scalar.
+    pub fn key(&self) -> &'static str {
+        match self {
+            Parameter::Section { property, .. } => property.key(),
+            Parameter::AirDensity => "air.density",
+            Parameter::ForwardSpeed => "analysis.forward_speed",
+            Parameter::RotorSpeed => "structure.rotor_speed_rpm",
+            Parameter::AspectRatio => "analysis.aspect_ratio",
+        }
+    }
+
+    /// The 1-based segment of a section property.
+    pub fn segment(&self) -> Option<usize> {
+        match self {
+            Parameter::Section { segment, .. } => Some(segment + 1),
+            _ => None,
         }
     }
 
@@ -89,6 +115,12 @@ impl Parameter {
                 }
             }
             Parameter::AirDensity => case.air_density,
+            Parameter::ForwardSpeed => case.analysis.forward_speed.unwrap_or(0.0),
+            Parameter::RotorSpeed => match case.kind {
+                Kind::Rotor { rotor_speed, .. } => rotor_speed,
+                Kind::Wing => 0.0,
+            },
+            Parameter::AspectRatio => case.analysis.aspect_ratio.unwrap_or(0.0),
         }
     }
 
@@ -110,11 +142,21 @@ impl Parameter {
                 *field = value;
             }
             Parameter::AirDensity => c.air_density = value,
+            Parameter::ForwardSpeed => c.analysis.forward_speed = Some(value),
+            Parameter::RotorSpeed => {
+                if let Kind::Rotor { rotor_speed, .. } = &mut c.kind {
+                    *rotor_speed = value;
+                }
+            }
+            Parameter::AspectRatio => c.analysis.aspect_ratio = Some(value),
         }
         c
     }
 
-    /// Every parameter of a case: each property of each segment, then the scalar keys.
+    /// Every parameter of a case: each property of each segment, then the
+    /// scalar keys that apply: the air density; a rotor's forward speed
+    /// where the sweep is over rotor speed, its rotor speed where the sweep
+    /// is over forward speed; wagner-p's aspect ratio where the case gives one.
     pub fn all(case: &Case) -> Vec<Parameter> {
         let mut out: Vec<Parameter> = (0..case.span.segments.len())
             .flat_map(|segment| {
@@ -124,6 +166,15 @@ impl Parameter {
             })
             .collect();
         out.push(Parameter::AirDensity);
+        let rotor = matches!(case.kind, Kind::Rotor { .. });
+        match case.sweep.map(|s| s.variable) {
+            Some(SweepVariable::RotorSpeed) if rotor => out.push(Parameter::ForwardSpeed),
+            Some(SweepVariable::ForwardSpeed) if rotor => out.push(Parameter::RotorSpeed),
+            _ => {}
+        }
+        if case.analysis.method == Method::WagnerP && case.analysis.aspect_ratio.is_some() {
+            out.push(Parameter::AspectRatio);
+        }
         out
     }
 }

@@ -185,6 +185,10 @@ impl PkDifferentiator<'_, '_> {
         let n = model.basis.size();
         match parameter {
             Parameter::AirDensity => negate(&self.force_derivative(omega, speed, Seed::Density)),
+            // Keys of a rotor or of wagner-p: Theodorsen's loads on a wing do not depend on them.
+            Parameter::ForwardSpeed | Parameter::RotorSpeed | Parameter::AspectRatio => {
+                Mat::zeros(n, n)
+            }
             Parameter::Section { segment, property } => match property.structural() {
                 Some(sp) => {
                     let d = Structure::derivative(&model.integrator, model.basis, 0.0, segment, sp);
