@@ -7,7 +7,7 @@ mod common;
 
 use aeroflutter::case::{self, Case, Override};
 use aeroflutter::sensitivity::{
-    self, central_difference, Parameter, Property, SensitivityAnalysis,
+    self, central_difference, Boundary, Parameter, Property, SensitivityAnalysis, Slope,
 };
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
@@ -30,46 +30,170 @@ const STEP: f64 = 1e-4;
 const TOLERANCE: f64 = 1e-4;
 const FLOOR: f64 = 1e-3;
 
-/// Every sensitivity of a case against a central difference; θ = 0 is
-/// compared as (1/U)·dU/dθ.
+/// Every sensitivity of a case against a central difference, of the
+/// flutter point and, where the sweep has one, of the divergence point;
+/// θ = 0 is compared as (1/U)·dU/dθ.
 fn check_all(c: &Case) -> SensitivityAnalysis {
     let s = sensitivity::analyse(c).expect("the sensitivities");
     for e in &s.flutter {
-        let fd = central_difference(c, e.parameter, STEP).expect("two analyses");
-        let exact = e.speed.central();
-        let scale = if e.value == 0.0 { 1.0 } else { e.value.abs() } / s.speed;
-        let (a, b) = (exact * scale, fd * scale);
-        assert!(
-            (a - b).abs() <= TOLERANCE * a.abs().max(FLOOR),
-            "{}: exact {a:e}, central difference {b:e}",
-            e.parameter.name()
-        );
+        let fd = central_difference(c, e.parameter, STEP, Boundary::Flutter).expect("two analyses");
+        agree(e.parameter, e.value, s.speed, e.speed.central(), fd);
     }
+    check_divergence(c, &s);
     s
 }
 
-/// Σ θ/U·dU/dθ over a set of properties (every segment) and keys.
-fn total(s: &SensitivityAnalysis, properties: &[Property], density: bool) -> f64 {
+/// θ/U·dU/dθ (or (1/U)·dU/dθ where θ = 0) of `exact` and `fd` agree.
+fn agree(parameter: Parameter, value: f64, speed: f64, exact: f64, fd: f64) {
+    let scale = if value == 0.0 { 1.0 } else { value.abs() } / speed;
+    let (a, b) = (exact * scale, fd * scale);
+    assert!(
+        (a - b).abs() <= TOLERANCE * a.abs().max(FLOOR),
+        "{}: exact {a:e}, central difference {b:e}",
+        parameter.name()
+    );
+}
+
+/// Every divergence sensitivity against a central difference of two
+/// divergence analyses, where the sweep has a divergence point.
+fn check_divergence(c: &Case, s: &SensitivityAnalysis) {
+    let Some(speed) = s.divergence else {
+        return;
+    };
+    for e in &s.flutter {
+        let d = e
+            .divergence
+            .expect("a divergence slope beside each flutter one");
+        let fd =
+            central_difference(c, e.parameter, STEP, Boundary::Divergence).expect("two analyses");
+        agree(e.parameter, e.value, speed, d.derivative, fd);
+    }
+}
+
+/// Which sums of normalised sensitivities a scaling law is about.
+#[derive(Clone, Copy, PartialEq)]
+enum Group {
+    Stiffness,
+    Mass,
+    /// The speed key that is not the sweep variable (a rotor's U∞ or Ω0).
+    Speed,
+}
+
+fn group(p: Parameter) -> Option<Group> {
+    match p {
+        Parameter::Section { property, .. } => match property {
+            Property::Ei | Property::Gj => Some(Group::Stiffness),
+            Property::MassPerLength | Property::PolarInertia => Some(Group::Mass),
+            _ => None,
+        },
+        Parameter::AirDensity => Some(Group::Mass),
+        Parameter::ForwardSpeed | Parameter::RotorSpeed => Some(Group::Speed),
+        Parameter::AspectRatio => None,
+    }
+}
+
+/// Σ θ/U·dU/dθ over a group, of the flutter point or the divergence point.
+fn total(s: &SensitivityAnalysis, g: Group, divergence: bool) -> f64 {
     s.flutter
         .iter()
-        .filter(|e| match e.parameter {
-            Parameter::Section { property, .. } => properties.contains(&property),
-            Parameter::AirDensity => density,
+        .filter(|e| group(e.parameter) == Some(g))
+        .map(|e| {
+            if divergence {
+                e.divergence.expect("a divergence slope").normalised
+            } else {
+                e.normalised
+            }
         })
-        .map(|e| e.normalised)
         .sum()
 }
 
-/// Scaling every stiffness by α scales the flutter speed (and Ω) by √α;
-/// scaling every mass, inertia and the air density by α scales it by
-/// 1/√α (time scales as √(mass/stiffness), and the aerodynamic and
-/// centrifugal loads keep their ratio): the normalised sensitivities sum to
-/// +½ and −½.
+/// Scaling every stiffness by α scales time by 1/√α: the same motion
+/// happens with every speed (the sweep variable and the other speed key, a
+/// rotor's U∞ or Ω0) times √α. Scaling every mass, inertia and the air
+/// density by α scales them by 1/√α (the aerodynamic and centrifugal loads
+/// keep their ratio). So Σ stiffness + ½ Σ speed = +½ and
+/// Σ mass − ½ Σ speed = −½ (the speed key is 0 in hover and on a wing), for
+/// the flutter point and the divergence point alike.
 fn scaling_laws(s: &SensitivityAnalysis) {
-    let stiffness = total(s, &[Property::Ei, Property::Gj], false);
-    let mass = total(s, &[Property::MassPerLength, Property::PolarInertia], true);
-    assert!((stiffness - 0.5).abs() < 1e-9, "Σ stiffness {stiffness}");
-    assert!((mass + 0.5).abs() < 1e-9, "Σ mass {mass}");
+    let points = if s.divergence.is_some() {
+        vec![false, true]
+    } else {
+        vec![false]
+    };
+    for divergence in points {
+        let speed = total(s, Group::Speed, divergence);
+        let stiffness = total(s, Group::Stiffness, divergence) + 0.5 * speed;
+        let mass = total(s, Group::Mass, divergence) - 0.5 * speed;
+        assert!(
+            (stiffness - 0.5).abs() < 1e-9,
+            "{divergence}: Σ stiffness {stiffness}"
+        );
+        assert!((mass + 0.5).abs() < 1e-9, "{divergence}: Σ mass {mass}");
+    }
+}
+
+/// The sensitivities of `parameters` (and the largest `top` others)
+/// against central differences, of the flutter and the divergence point.
+fn check_some(c: &Case, s: &SensitivityAnalysis, parameters: &[Parameter], top: usize) {
+    let chosen = s
+        .flutter
+        .iter()
+        .enumerate()
+        .filter(|(i, e)| *i < top || parameters.contains(&e.parameter));
+    for (_, e) in chosen {
+        let fd = central_difference(c, e.parameter, STEP, Boundary::Flutter).unwrap();
+        agree(e.parameter, e.value, s.speed, e.speed.central(), fd);
+        if let (Some(u), Some(d)) = (s.divergence, e.divergence) {
+            let fd = central_difference(c, e.parameter, STEP, Boundary::Divergence).unwrap();
+            agree(e.parameter, e.value, u, d.derivative, fd);
+        }
+    }
+}
+
+/// A rotor in forward flight swept over U∞ at its nominal Ω0 (the Couch
+/// blade of Table 5.10): Ω0 is a parameter. Its blocks are not homogeneous
+/// in one speed, so their derivatives along (u₀, u₁) are the polar forms;
+/// checked against central differences and the scaling laws with Ω0.
+#[test]
+fn couch_forward_flight_rotor_speed_matches_central_differences_and_scaling() {
+    let c = shipped("couch-forward-flight.toml", &[]);
+    let s = sensitivity::analyse(&c).expect("the sensitivities");
+    assert!(s
+        .flutter
+        .iter()
+        .any(|e| e.parameter == Parameter::RotorSpeed));
+    scaling_laws(&s);
+    check_some(&c, &s, &[Parameter::RotorSpeed, Parameter::AirDensity], 2);
+}
+
+/// A rotor-speed sweep with a forward speed U∞ = 5 m/s (the NREL blade):
+/// U∞ is a parameter, and Ω is differentiated along the speed field
+/// (r_root, L) with the centrifugal ∂K/∂Ω.
+#[test]
+fn nrel_with_forward_speed_matches_central_differences_and_scaling() {
+    let c = shipped("nrel-5mw.toml", &["analysis.forward_speed=5.0"]);
+    let s = sensitivity::analyse(&c).expect("the sensitivities");
+    scaling_laws(&s);
+    check_some(&c, &s, &[Parameter::ForwardSpeed, Parameter::AirDensity], 2);
+}
+
+/// wagner-p with the 3-D lift slope of eq. 2-15 (AR = 6.667): the aspect
+/// ratio is a parameter (dC_Lα/dAR in closed form, the blocks affine in C_Lα).
+#[test]
+fn goland_aspect_ratio_matches_central_differences() {
+    let c = shipped(
+        "goland.toml",
+        &[
+            "analysis.method=\"wagner-p\"",
+            "analysis.aspect_ratio=6.667",
+        ],
+    );
+    let s = check_all(&c);
+    assert!(s
+        .flutter
+        .iter()
+        .any(|e| e.parameter == Parameter::AspectRatio));
+    scaling_laws(&s);
 }
 
 #[test]
@@ -115,6 +239,58 @@ fn goland_theodorsen_k_matches_central_differences_and_scaling() {
 fn nrel_wagner_p_matches_central_differences_and_scaling() {
     let s = check_all(&shipped("nrel-5mw.toml", &[]));
     scaling_laws(&s);
+}
+
+/// Goland's divergence (the sweep taken to 400 m/s) is pure torsion in
+/// strip theory: the static lift depends on θ alone and K has no
+/// bending-torsion coupling, so GJ θ'' + q c e C_Lα θ = 0 with e = b(a + ½)
+/// and C_Lα = 2π gives q_D = π² GJ / (4 L² c e C_Lα). Hence U_D = √(2q_D/ρ)
+/// (276.6 m/s), θ/U_D·dU_D/dθ = +½ for GJ, −½ for ρ, −1 for the chord
+/// (c e ∝ c²), −½·a/(a + ½) for the elastic axis, and 0 for EI and the
+/// mass properties. The p method (Wagner's states at rest give C = 1) and
+/// the k method (T(0, U)) agree with this and with central differences.
+#[test]
+fn goland_divergence_matches_closed_form_and_central_differences() {
+    let (gj, length, chord, a, rho) = (9.88e5, 6.096, 1.8288, -0.34, 1.02);
+    let e = 0.5 * chord * (a + 0.5);
+    let q = std::f64::consts::PI.powi(2) * gj
+        / (4.0 * length * length * chord * e * 2.0 * std::f64::consts::PI);
+    let closed = (2.0 * q / rho).sqrt();
+    for method in ["wagner-p", "theodorsen-k"] {
+        let c = shipped(
+            "goland.toml",
+            &[
+                &format!("analysis.method=\"{method}\""),
+                "sweep.to=400.0",
+                "sweep.points=81",
+            ],
+        );
+        let s = sensitivity::analyse(&c).expect("the sensitivities");
+        let speed = s.divergence.expect("a divergence point below 400 m/s");
+        assert!(
+            (speed / closed - 1.0).abs() < 1e-8,
+            "{method}: U_D {speed}, closed form {closed}"
+        );
+        for e in &s.flutter {
+            let expected = match e.parameter {
+                Parameter::AirDensity => -0.5,
+                Parameter::Section { property, .. } => match property {
+                    Property::Gj => 0.5,
+                    Property::Chord => -1.0,
+                    Property::ElasticAxis => -0.5 * a / (a + 0.5),
+                    _ => 0.0,
+                },
+                other => panic!("{} is not a key of this wing", other.name()),
+            };
+            let got = e.divergence.expect("a divergence slope").normalised;
+            assert!(
+                (got - expected).abs() < 1e-9,
+                "{method} {}: θ/U_D·dU_D/dθ {got}, closed form {expected}",
+                e.parameter.name()
+            );
+        }
+        check_divergence(&c, &s);
+    }
 }
 
 /// The Goland cg-offset and elastic-axis sensitivities are the slope of
@@ -163,6 +339,169 @@ fn goland_slopes_match_a_sweep_of_the_same_key() {
             "{key}: sweep slope {slope}, sensitivity {exact}"
         );
     }
+}
+
+/// A two-segment blade (from a random search) whose flutter boundary
+/// switches between two modes of different frequency (mode 4 near 269
+/// rad/s, mode 6 near 455 rad/s) as the outboard GJ passes about 24 400 N m²:
+/// more GJ raises mode 4's crossing and lowers mode 6's.
+const TWO_MODE_BLADE: &str = "title = \"two-mode blade\"
+[structure]
+kind = \"rotor\"
+length = 6.0
+root = 0.3
+flap = \"clamped\"
+blades = 4
+rotor_speed_rpm = 200.0
+[[structure.segment]]
+from = 0.3
+to = 3.15
+mass_per_length = 6.756
+chord = 0.3037
+cg_offset = 0.00182
+polar_inertia = 0.13425
+ei = 294240.0
+gj = 4896.0
+elastic_axis = -0.3021
+[[structure.segment]]
+from = 3.15
+to = 6.0
+mass_per_length = 9.827
+chord = 0.4795
+cg_offset = 0.05824
+polar_inertia = 0.3036
+ei = 266386.0
+gj = 24278.0
+elastic_axis = -0.3662
+[expansion]
+basis = \"legendre\"
+bending_terms = 6
+torsion_terms = 6
+[analysis]
+method = \"wagner-p\"
+[sweep]
+variable = \"rotor_speed\"
+from = 400.0
+to = 700.0
+points = 31
+";
+
+/// Bisects θ in [lo, hi] (where `at(lo)` is false and `at(hi)` true) to
+/// `steps` halvings; returns the bracket.
+fn bisect(mut lo: f64, mut hi: f64, steps: usize, at: impl Fn(f64) -> bool) -> (f64, f64) {
+    assert!(!at(lo) && at(hi), "the bracket does not hold the switch");
+    for _ in 0..steps {
+        let mid = 0.5 * (lo + hi);
+        if at(mid) {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    (lo, hi)
+}
+
+/// Where two modes' crossings coincide, U_F(θ) = min of two smooth branches
+/// has a kink: the slope is reported one-sided, and each side is the
+/// one-sided (second-order) finite difference of full analyses on that
+/// side. θ* is found by bisection on which mode is the boundary (to 1e-9
+/// relative: the crossings then agree to ~1e-8, inside `COINCIDENT`).
+#[test]
+fn a_mode_switch_is_one_sided_and_each_side_matches_a_one_sided_difference() {
+    let gj = Parameter::Section {
+        segment: 1,
+        property: Property::Gj,
+    };
+    let base = case::parse(Path::new("two-mode.toml"), TWO_MODE_BLADE, &[]).unwrap();
+    let mode = |theta: f64| {
+        let a = aeroflutter::flutter::analyse(&gj.set(&base, theta)).expect("an analysis");
+        a.flutter.first().expect("a flutter point").mode
+    };
+    let (low, high) = (mode(24_000.0), mode(25_000.0));
+    assert_ne!(low, high, "the boundary switches mode");
+    let (lo, hi) = bisect(24_000.0, 25_000.0, 30, |t| mode(t) == high);
+    let theta = 0.5 * (lo + hi);
+    let c = gj.set(&base, theta);
+    let s = sensitivity::analyse(&c).expect("the sensitivities");
+    let point = |t: f64| sensitivity::boundary_point(&gj.set(&base, t), Boundary::Flutter).unwrap();
+    let density = Parameter::AirDensity;
+    let point_rho =
+        |r: f64| sensitivity::boundary_point(&density.set(&c, r), Boundary::Flutter).unwrap();
+    for (parameter, f) in [
+        (gj, &point as &dyn Fn(f64) -> f64),
+        (density, &point_rho as &dyn Fn(f64) -> f64),
+    ] {
+        let e = s.flutter.iter().find(|e| e.parameter == parameter).unwrap();
+        let Slope::OneSided { increase, decrease } = e.speed else {
+            panic!("{}: a smooth slope at the switch", parameter.name());
+        };
+        let t = parameter.value(&c);
+        let h = 1e-3 * t;
+        let u0 = s.speed;
+        let forward = (-3.0 * u0 + 4.0 * f(t + h) - f(t + 2.0 * h)) / (2.0 * h);
+        let backward = (3.0 * u0 - 4.0 * f(t - h) + f(t - 2.0 * h)) / (2.0 * h);
+        for (side, exact, fd) in [
+            ("increase", increase, forward),
+            ("decrease", decrease, backward),
+        ] {
+            assert!(
+                (exact - fd).abs() <= 1e-3 * exact.abs(),
+                "{} {side}: exact {exact:e}, one-sided difference {fd:e}",
+                parameter.name()
+            );
+        }
+        assert!(
+            (increase - decrease).abs() > 0.1 * increase.abs().max(decrease.abs()),
+            "{}: the two sides differ",
+            parameter.name()
+        );
+    }
+}
+
+/// With the cg just ahead of the Goland elastic axis the torsion mode's
+/// flutter is a hump: it restabilises, and a small forward move of the cg
+/// closes it (the crossing disappears). The sensitivity analysis flags it
+/// and estimates the change that closes it, Δθ = −W/(2 dW/dθ); the true
+/// closing cg, bisected on whether the analysis finds flutter at all (sweep
+/// step 0.5 m/s), is 1 mm ahead, and the estimate matches it to 5 %. The
+/// table shows the flag and the column.
+#[test]
+fn a_hump_is_flagged_with_the_change_that_closes_it() {
+    let cg = Parameter::Section {
+        segment: 0,
+        property: Property::CgOffset,
+    };
+    let base = shipped(
+        "goland.toml",
+        &[
+            "analysis.method=\"wagner-p\"",
+            "sweep.from=300.0",
+            "sweep.to=450.0",
+            "sweep.points=301",
+        ],
+    );
+    let theta = -0.0038;
+    let flutters = |t: f64| {
+        let a = aeroflutter::flutter::analyse(&cg.set(&base, t)).expect("an analysis");
+        !a.flutter.is_empty()
+    };
+    let (lo, hi) = bisect(-0.006, theta, 14, flutters);
+    let closing = 0.5 * (lo + hi) - theta;
+    let c = cg.set(&base, theta);
+    let s = sensitivity::analyse(&c).expect("the sensitivities");
+    let restabilises = s.restabilises.expect("the hump is flagged");
+    assert!(restabilises > s.speed, "{restabilises} after {}", s.speed);
+    let e = s.flutter.iter().find(|e| e.parameter == cg).unwrap();
+    let estimate = e.hump_closure.expect("a closure estimate");
+    assert!(
+        (estimate / closing - 1.0).abs() < 0.05,
+        "closure estimate {estimate:e}, bisected {closing:e}"
+    );
+    let table = aeroflutter::report::sensitivity::table(&c, &s, &[]);
+    assert!(
+        table.contains("restabilises") && table.contains("hump closes at"),
+        "{table}"
+    );
 }
 
 /// A wing or blade of `segments` segments from random section data.

@@ -11,16 +11,21 @@
 //!   dω_F/dθ = Im(∂λ/∂θ) + Im(∂λ/∂U) dU_F/dθ
 //! (U is the sweep variable: the airspeed of a wing, Ω of a rotor-speed
 //! sweep). The p-k method on a wing differentiates its harmonic flutter
-//! determinant instead ([`pk_method`]). docs/sensitivity.md gives the method
-//! and how to read the numbers.
+//! determinant instead ([`pk_method`]). The divergence point U_D, where a
+//! real root crosses zero, is where the static stiffness is singular:
+//! dU_D/dθ = −(∂μ/∂θ)/(∂μ/∂U) of its eigenvalue μ = 0 ([`divergence`]).
+//! docs/sensitivity.md gives the method and how to read the numbers.
 
+mod divergence;
 mod eigenvalue;
+mod hump;
 pub mod parameter;
 mod pk_method;
+mod scalar;
 
 pub use parameter::{Parameter, Property};
 
-use crate::aero::finite_state::{self, SectionStates, DEGREES};
+use crate::aero::finite_state::{SectionStates, DEGREES};
 use crate::aero::section_blocks::{self, SectionInput};
 use crate::aero::{peters_2d, wagner, StateSpace, Theory};
 use crate::case::{Case, FlutterSettings, Kind, Method, SweepVariable, TheorySettings};
@@ -28,7 +33,7 @@ use crate::error::{AnalysisError, Error, InputError};
 use crate::flutter::{self, FlutterAnalysis};
 use crate::model::Model;
 use crate::modes::natural_modes;
-use crate::operating::Operating;
+use crate::operating::{Operating, SpeedField};
 use crate::problem::FlutterProblem;
 use crate::solver::{FlutterPoint, Plant};
 use crate::structure::Structure;
@@ -72,6 +77,21 @@ pub struct Sensitivity {
     /// θ/U_F · dU_F/dθ: the relative change of the flutter speed per
     /// relative change of θ (0 where θ = 0; see `speed` then).
     pub normalised: f64,
+    /// The slope of the divergence point, where the sweep has one.
+    pub divergence: Option<DivergenceSlope>,
+    /// Where the flutter crossing is a hump ([`SensitivityAnalysis::restabilises`]):
+    /// the change Δθ (SI, signed) estimated to close it, past which the
+    /// crossing disappears and `speed` no longer describes U_F.
+    pub hump_closure: Option<f64>,
+}
+
+/// The sensitivity of the divergence point U_D to one parameter.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DivergenceSlope {
+    /// dU_D/dθ, in the unit of `Sensitivity::speed`.
+    pub derivative: f64,
+    /// θ/U_D · dU_D/dθ.
+    pub normalised: f64,
 }
 
 /// The sensitivity of one natural frequency to one parameter.
@@ -96,6 +116,12 @@ pub struct SensitivityAnalysis {
     pub frequency: f64,
     /// 1-based tracked mode that flutters.
     pub mode: usize,
+    /// The first divergence point of the sweep refined to a zero real root
+    /// (sweep variable, SI), where there is one.
+    pub divergence: Option<f64>,
+    /// Where the flutter mode returns to stability after the flutter point
+    /// (a hump; sweep variable, SI, refined as the flutter point), if it does.
+    pub restabilises: Option<f64>,
     /// Every parameter, sorted by |normalised| (largest first).
     pub flutter: Vec<Sensitivity>,
     /// The natural frequencies' sensitivities to the section properties (at
@@ -138,6 +164,15 @@ pub fn analyse(case: &Case) -> Result<SensitivityAnalysis, Error> {
             others.push(p.slopes);
         }
     }
+    let divergence = match analysis.divergence.first() {
+        Some(d) => Some(method.divergence(d.speed, &parameters)?),
+        None => None,
+    };
+    // The flutter mode restabilising: a hump, whose closure bounds the slopes.
+    // A refinement that fails or lands elsewhere leaves the point unflagged.
+    let hump = hump::restabilisation(&analysis, &first)
+        .and_then(|guess| method.point(&guess, &parameters).ok())
+        .filter(|p| p.speed > point.speed * (1.0 + COINCIDENT));
     let mut flutter: Vec<Sensitivity> = parameters
         .iter()
         .enumerate()
@@ -159,6 +194,13 @@ pub fn analyse(case: &Case) -> Result<SensitivityAnalysis, Error> {
                 speed,
                 frequency: dw,
                 normalised: value / point.speed * speed.central(),
+                divergence: divergence.as_ref().map(|d| DivergenceSlope {
+                    derivative: d.slopes[i].0,
+                    normalised: value / d.speed * d.slopes[i].0,
+                }),
+                hump_closure: hump
+                    .as_ref()
+                    .and_then(|h| hump::closure(h.speed - point.speed, du, h.slopes[i].0)),
             }
         })
         .collect();
@@ -170,6 +212,8 @@ pub fn analyse(case: &Case) -> Result<SensitivityAnalysis, Error> {
         speed: point.speed,
         frequency: point.frequency,
         mode: first.mode,
+        divergence: divergence.map(|d| d.speed),
+        restabilises: hump.map(|h| h.speed),
         flutter,
         natural,
         analysis,
@@ -185,8 +229,9 @@ enum Support {
 }
 
 /// What the sensitivities support: the finite-state theories (p method) on
-/// the full model, swept over airspeed or, in hover, rotor speed, and
-/// theodorsen-pk and theodorsen-k on a wing; no structural damping. Bad input otherwise.
+/// the full model, over any sweep variable (the blocks' derivatives along
+/// the speed field, [`scalar`]), and theodorsen-pk and theodorsen-k on a
+/// wing; no structural damping. Bad input otherwise.
 fn supported(case: &Case, settings: &FlutterSettings) -> Result<Support, InputError> {
     let refuse = |key: &str, why: String| InputError::new(&case.file, Some(key), None, why);
     let wing = matches!(case.kind, Kind::Wing);
@@ -233,14 +278,6 @@ fn supported(case: &Case, settings: &FlutterSettings) -> Result<Support, InputEr
             "sensitivities are implemented without structural damping (its modal form changes with every property); set it to 0".into(),
         ));
     }
-    let hover =
-        settings.sweep.variable == SweepVariable::RotorSpeed && settings.forward_speed == 0.0;
-    if settings.sweep.variable != SweepVariable::Airspeed && !hover {
-        return Err(refuse(
-            "sweep.variable",
-            "sensitivities are implemented for airspeed sweeps and rotor-speed sweeps in hover (analysis.forward_speed = 0)".into(),
-        ));
-    }
     Ok(support)
 }
 
@@ -273,7 +310,7 @@ impl<'p, 'a> Linearisation<'p, 'a> {
     ) -> Result<Refined, AnalysisError> {
         Ok(match self {
             Linearisation::P(d) => {
-                let p = d.refine(point)?;
+                let p = d.refine(point.speed, c64::new(0.0, point.frequency))?;
                 Refined {
                     speed: p.speed,
                     frequency: p.root.value.im,
@@ -288,6 +325,29 @@ impl<'p, 'a> Linearisation<'p, 'a> {
                     slopes: d.slopes(&p, parameters),
                 }
             }
+        })
+    }
+
+    /// The executor's divergence point refined, and dU_D/dθ of `parameters`
+    /// there (the frequency and its slopes are 0). A real root crosses zero,
+    /// λ = 0, where the static stiffness is singular: for the p method
+    /// K − D G_z⁻¹ K_z ([`divergence`]), for the p-k and k methods
+    /// T(0, U) = K − F(0, U) ([`PkDifferentiator::refine_static`]).
+    fn divergence(&self, speed: f64, parameters: &[Parameter]) -> Result<Refined, AnalysisError> {
+        let (speed, slopes) = match self {
+            Linearisation::P(d) => {
+                let p = d.refine_static(speed)?;
+                (p.speed, d.static_slopes(&p, parameters)?)
+            }
+            Linearisation::Pk(d) => {
+                let p = d.refine_static(speed)?;
+                (p.speed, d.static_slopes(&p, parameters))
+            }
+        };
+        Ok(Refined {
+            speed,
+            frequency: 0.0,
+            slopes: slopes.into_iter().map(|du| (du, 0.0)).collect(),
         })
     }
 }
@@ -324,17 +384,18 @@ impl Differentiator<'_, '_> {
     }
 
     /// Newton's method on Re λ(U) = 0 from the executor's flutter point
-    /// (refined there to 1e-7 relative), with the exact ∂λ/∂U.
-    fn refine(&self, point: &FlutterPoint) -> Result<Point, AnalysisError> {
-        let mut speed = point.speed;
-        let mut near = c64::new(0.0, point.frequency);
+    /// (refined there to 1e-7 relative, its root near `near` = iω), with the
+    /// exact ∂λ/∂U.
+    fn refine(&self, speed: f64, near: c64) -> Result<Point, AnalysisError> {
+        let mut speed = speed;
+        let mut near = near;
         for _ in 0..6 {
             let model = self.model(speed)?;
             let root = PencilRoot::nearest(&model, near)?;
             let along = root.derivative(&self.along_sweep(speed)?);
             if along.re == 0.0 {
                 return Err(AnalysisError(
-                    "the flutter root's damping does not change with the sweep variable at the flutter point: its sensitivities are undefined".into(),
+                    "the real part of the root does not change with the sweep variable at the point: its sensitivities are undefined".into(),
                 ));
             }
             let step = -root.value.re / along.re;
@@ -365,51 +426,37 @@ impl Differentiator<'_, '_> {
             .collect()
     }
 
-    /// The aerodynamic blocks alone (an empty structure) at a sweep parameter.
-    fn aero_alone(&self, speed: f64, add: finite_state::AddBlock) -> StateSpace {
-        let model = self.problem.model;
-        let case = model.case;
-        let n = model.basis.size();
-        let empty = Structure {
-            basis: model.basis,
-            mass: Mat::zeros(n, n),
-            stiffness: Mat::zeros(n, n),
-        };
-        finite_state::state_space_with(
-            add,
-            &empty,
-            &model.integrator,
-            case.air_density,
-            self.at(speed).speed_field(&case.span),
-            self.states,
-            model.basis.nt,
-        )
+    /// The speed field at a sweep parameter.
+    fn field(&self, speed: f64) -> SpeedField {
+        self.at(speed).speed_field(&self.problem.model.case.span)
     }
 
-    /// ∂(model)/∂U along the sweep: the aerodynamic blocks grow as Uᵖ
-    /// ([`DEGREES`]: a wing in U∞, a rotor in hover in Ω); a rotor's K
-    /// adds its centrifugal ∂K/∂Ω.
+    /// ∂(model)/∂U along the sweep: the aerodynamic blocks along the speed
+    /// field's direction ([`scalar`]: a wing's U∞ moves u₀; Ω moves u₀ by
+    /// r_root and u₁ by L; a rotor's U∞ moves u₀), and a rotor-speed sweep's
+    /// centrifugal ∂K/∂Ω.
     fn along_sweep(&self, speed: f64) -> Result<StateSpace, AnalysisError> {
+        let rotor = self.problem.settings.sweep.variable == SweepVariable::RotorSpeed;
+        Ok(if rotor {
+            self.along_rotor_speed(speed)
+        } else {
+            self.along_field(self.field(speed), SpeedField { u0: 1.0, u1: 0.0 })
+        })
+    }
+
+    /// ∂(model)/∂Ω: the speed field (r_root, L) and the centrifugal ∂K/∂Ω.
+    fn along_rotor_speed(&self, speed: f64) -> StateSpace {
         let model = self.problem.model;
-        let add =
-            |block: section_blocks::Block, lag: usize, inputs: &[_], out: &mut Mat<f64>, at| {
-                model
-                    .integrator
-                    .block(&model.basis, lag, block.kernel(), inputs, out, at);
-            };
-        // Each block is homogeneous of its degree p in the speed: ∂/∂U = p/U.
-        let mut d = self
-            .aero_alone(speed, &add)
-            .scaled(&DEGREES, |p| f64::from(p) / speed);
-        let at = self.at(speed);
-        if at.rotor_speed != 0.0
-            && self.problem.settings.sweep.variable == SweepVariable::RotorSpeed
-        {
-            let dk =
-                Structure::rotor_speed_derivative(&model.integrator, model.basis, at.rotor_speed);
-            d.k = &d.k + &dk;
-        }
-        Ok(d)
+        let span = &model.case.span;
+        let delta = SpeedField {
+            u0: span.root,
+            u1: span.length(),
+        };
+        let mut d = self.along_field(self.field(speed), delta);
+        let omega = self.at(speed).rotor_speed;
+        let dk = Structure::rotor_speed_derivative(&model.integrator, model.basis, omega);
+        d.k = &d.k + &dk;
+        d
     }
 
     /// ∂(model)/∂θ at a sweep parameter.
@@ -418,7 +465,7 @@ impl Differentiator<'_, '_> {
         let segments = model.case.span.segments.len();
         let aero = |range: std::ops::Range<usize>, wrt: SectionInput, factor: f64| {
             let add = section_blocks::derivative(&model.integrator, &model.basis, range, wrt);
-            let d = self.aero_alone(speed, &add);
+            let d = self.aero_on(self.field(speed), &add, self.states);
             if factor != 1.0 {
                 d.scaled(&DEGREES, |_| factor)
             } else {
@@ -427,6 +474,16 @@ impl Differentiator<'_, '_> {
         };
         match parameter {
             Parameter::AirDensity => aero(0..segments, SectionInput::Density, 1.0),
+            Parameter::ForwardSpeed => {
+                self.along_field(self.field(speed), SpeedField { u0: 1.0, u1: 0.0 })
+            }
+            Parameter::RotorSpeed => self.along_rotor_speed(speed),
+            // dC_Lα/dAR × ∂/∂C_Lα.
+            Parameter::AspectRatio => {
+                let a = model.case.analysis.aspect_ratio.unwrap_or(f64::NAN);
+                let f = scalar::lift_slope_derivative(a);
+                aero(0..segments, SectionInput::LiftSlope, f)
+            }
             Parameter::Section { segment, property } => match property.structural() {
                 Some(p) => {
                     let s = Structure::derivative(
@@ -494,37 +551,72 @@ fn natural_frequencies(
     Ok(out)
 }
 
-/// The flutter point of a case (sweep variable, SI) from a full analysis,
-/// refined to Re λ = 0 as [`analyse`] refines it: the function the
+/// Which boundary a point or a central difference is of.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Boundary {
+    /// The first flutter point of the sweep.
+    Flutter,
+    /// The first static divergence point of the sweep.
+    Divergence,
+}
+
+/// The flutter or divergence point of a case (sweep variable, SI) from a
+/// full analysis, refined as [`analyse`] refines it: the function the
 /// sensitivities are the derivatives of, for checks by central differences.
-pub fn flutter_point(case: &Case) -> Result<f64, Error> {
+/// The divergence point comes from the executor's divergence scan alone
+/// (`flutter::divergence`, as `flutter::execute` runs it), without the
+/// flutter sweep it does not depend on.
+pub fn boundary_point(case: &Case, boundary: Boundary) -> Result<f64, Error> {
     let settings = FlutterSettings::of(case)?;
     let states = supported(case, &settings)?;
     let model = Model::new(case)?;
     let problem = FlutterProblem::new(&model, settings)?;
-    let analysis = flutter::execute(&problem)?;
-    let first = analysis
-        .flutter
-        .first()
-        .ok_or_else(|| AnalysisError("no flutter point in the sweep".into()))?;
-    Ok(Linearisation::new(&problem, &states)
-        .point(first, &[])?
-        .speed)
+    let method = Linearisation::new(&problem, &states);
+    match boundary {
+        Boundary::Flutter => {
+            let analysis = flutter::execute(&problem)?;
+            let first = analysis
+                .flutter
+                .first()
+                .ok_or_else(|| AnalysisError("no flutter point in the sweep".into()))?;
+            Ok(method.point(first, &[])?.speed)
+        }
+        Boundary::Divergence => {
+            let s = &problem.settings;
+            let (points, _) = flutter::divergence(
+                &|p| problem.static_stiffness(p),
+                s.from,
+                s.to,
+                s.sweep.points,
+                &|p| problem.schedule.describe(p),
+            );
+            let first = points
+                .first()
+                .ok_or_else(|| AnalysisError("no divergence point in the sweep".into()))?;
+            Ok(method.divergence(first.speed, &[])?.speed)
+        }
+    }
 }
 
 /// The relative step of the `--check` central differences.
 pub const CHECK_STEP: f64 = 1e-4;
 
-/// A central difference of two full analyses, (U_F(θ + h) − U_F(θ − h))/2h
-/// with h = `relative` · |θ| (or `relative` where θ = 0).
-pub fn central_difference(case: &Case, parameter: Parameter, relative: f64) -> Result<f64, Error> {
+/// A central difference of two full analyses, (U(θ + h) − U(θ − h))/2h of
+/// the flutter or divergence point U, with h = `relative` · |θ| (or
+/// `relative` where θ = 0).
+pub fn central_difference(
+    case: &Case,
+    parameter: Parameter,
+    relative: f64,
+    boundary: Boundary,
+) -> Result<f64, Error> {
     let theta = parameter.value(case);
     let h = if theta == 0.0 {
         relative
     } else {
         relative * theta.abs()
     };
-    let up = flutter_point(&parameter.set(case, theta + h))?;
-    let down = flutter_point(&parameter.set(case, theta - h))?;
+    let up = boundary_point(&parameter.set(case, theta + h), boundary)?;
+    let down = boundary_point(&parameter.set(case, theta - h), boundary)?;
     Ok((up - down) / (2.0 * h))
 }
