@@ -22,8 +22,9 @@ pub struct Polynomial {
 /// Newton steps allowed for one eigenpair.
 const STEPS: usize = 12;
 
-/// |Δs| ≤ this · |s|: the eigenvalue has converged (to round-off of the LU).
-const TOLERANCE: f64 = 1e-12;
+/// |Δs| ≤ this · |s| ends the steps: convergence being quadratic, the
+/// eigenvalue after that step is good to about the square, round-off.
+const TOLERANCE: f64 = 1e-8;
 
 impl Polynomial {
     fn at(&self, s: c64) -> Mat<c64> {
