@@ -322,6 +322,55 @@ proptest! {
     }
 }
 
+/// A random cantilevered wing as TOML: Goland's section with every
+/// property scaled by 0.6–1.6 (the cg kept aft of the elastic axis), 4–8
+/// terms, swept 40–300 m/s.
+fn random_wing() -> impl Strategy<Value = String> {
+    (
+        4usize..=8,
+        prop::collection::vec(0.6..1.6f64, 7),
+    )
+        .prop_map(|(terms, f)| {
+            format!(
+                "title = \"random wing\"\n[structure]\nkind = \"wing\"\nlength = {}\n[structure.section]\nmass_per_length = {}\nchord = {}\ncg_offset = {}\npolar_inertia = {}\nei = {}\ngj = {}\nelastic_axis = {}\n[expansion]\nbending_terms = {terms}\ntorsion_terms = {terms}\n[air]\ndensity = 1.02\n[sweep]\nvariable = \"airspeed\"\nfrom = 40.0\nto = 300.0\npoints = 66\n",
+                6.096 * f[0],
+                35.7187 * f[1],
+                1.8288 * f[2],
+                0.1829 * f[3],
+                8.6429 * f[1] * f[3],
+                9.77e6 * f[4],
+                9.88e5 * f[5],
+                -0.34 * f[6].min(1.4),
+            )
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 16, ..ProptestConfig::default() })]
+
+    /// Issue 10: the p-k method iterates each mode by Newton steps on its own
+    /// eigenpair. Without structural damping its flutter point (σ = 0) and
+    /// the k method's (g = 0) are the same zero of the flutter determinant
+    /// −ω²M + K − F(ω, U), so on random wings the two agree to 1e-6 in speed
+    /// and frequency, and the p-k trace keeps distinct, reported modes.
+    #[test]
+    fn random_wings_pk_meets_the_k_method(text in random_wing()) {
+        let c = case::parse(std::path::Path::new("random.toml"), &text, &[])
+            .unwrap_or_else(|e| panic!("{e}\n{text}"));
+        let k = run(&c, Method::TheodorsenK);
+        let pk = run(&c, Method::TheodorsenPk);
+        assert_trustworthy(&pk, &format!("p-k\n{text}"));
+        match (k.flutter.first(), pk.flutter.first()) {
+            (Some(a), Some(b)) => {
+                prop_assert!(rel(a.speed, b.speed).abs() < 1e-6, "{} vs {}\n{text}", a.speed, b.speed);
+                prop_assert!(rel(a.frequency, b.frequency).abs() < 1e-6, "{} vs {}\n{text}", a.frequency, b.frequency);
+            }
+            (None, None) => {}
+            (a, b) => prop_assert!(false, "k {a:?} against p-k {b:?}\n{text}"),
+        }
+    }
+}
+
 /// Finding 7: one failed solve in the divergence scan ended the whole run
 /// with exit 1 (`air.density = 1e150`). The failed points are skipped and
 /// warned; with every flutter point unsolvable too (wagner-p) the verdict
