@@ -1,7 +1,7 @@
 //! The lift deficiency function of the strip theories: Theodorsen's C(k)
 //! (eq. 2-8) or Loewy's returning-wake C(k, h, m) (eqs. 2-9, 2-10).
 
-use super::loewy::{self, loewy};
+use super::loewy::{self, WakePhase};
 use super::theodorsen::theodorsen;
 use crate::section::Section;
 use faer::c64;
@@ -35,20 +35,59 @@ impl Deficiency {
         fixed.unwrap_or_else(|| loewy::frequency_ratio(omega, rotor_speed, blades))
     }
 
-    /// C at local reduced frequency k on a section, for motion at ω and rotor speed Ω.
-    pub fn eval(&self, k: f64, section: &Section, omega: f64, rotor_speed: f64) -> c64 {
+    /// The deficiency of one harmonic motion (ω, Ω): what depends on neither
+    /// the section nor k (Loewy's wake phase from m) evaluated once.
+    pub fn at(&self, omega: f64, rotor_speed: f64) -> MotionDeficiency {
         match *self {
-            Deficiency::Theodorsen => theodorsen(k),
+            Deficiency::Theodorsen => MotionDeficiency::Theodorsen,
             Deficiency::Loewy {
                 inflow_ratio,
                 radius,
                 blades,
                 frequency_ratio,
-            } => {
-                let h = Self::wake_spacing(inflow_ratio, radius, section.half_chord(), blades);
-                let m = Self::frequency_ratio(frequency_ratio, omega, rotor_speed, blades);
-                loewy(k, h, m)
-            }
+            } => MotionDeficiency::Loewy {
+                inflow_ratio,
+                radius,
+                blades,
+                phase: WakePhase::new(Self::frequency_ratio(
+                    frequency_ratio,
+                    omega,
+                    rotor_speed,
+                    blades,
+                )),
+            },
+        }
+    }
+}
+
+/// A [`Deficiency`] at one motion frequency ω and rotor speed Ω.
+#[derive(Clone, Copy, Debug)]
+pub enum MotionDeficiency {
+    /// C(k), eq. 2-8.
+    Theodorsen,
+    /// C(k, h, m), eqs. 2-9, 2-10, with m's wake phase evaluated.
+    Loewy {
+        inflow_ratio: f64,
+        radius: f64,
+        blades: u32,
+        phase: WakePhase,
+    },
+}
+
+impl MotionDeficiency {
+    /// C at local reduced frequency k on a section.
+    pub fn eval(&self, k: f64, section: &Section) -> c64 {
+        match *self {
+            MotionDeficiency::Theodorsen => theodorsen(k),
+            MotionDeficiency::Loewy {
+                inflow_ratio,
+                radius,
+                blades,
+                phase,
+            } => phase.deficiency(
+                k,
+                Deficiency::wake_spacing(inflow_ratio, radius, section.half_chord(), blades),
+            ),
         }
     }
 }

@@ -41,14 +41,107 @@ fn frac_about_integer(m: f64) -> f64 {
     m - m.round()
 }
 
-/// `D = e^{kh + i2πm} − 1` for `kh ≤ W_FORM_KH`, computed without
-/// cancellation: `Re D = expm1(kh) cos θ − 2 sin²(θ/2)`, `Im D = e^{kh} sin θ`,
-/// with `θ = 2π·(m − round(m))`.
-fn wake_denominator(kh: f64, m: f64) -> c64 {
-    let half_theta = std::f64::consts::PI * frac_about_integer(m);
-    let (s, c) = (2.0 * half_theta).sin_cos();
-    let sh = half_theta.sin();
-    c64::new(libm::expm1(kh) * c - 2.0 * sh * sh, kh.exp() * s)
+/// The factors of `C(k, h, m)` fixed by the frequency ratio `m` alone: the
+/// phase `θ = 2π·(m − round(m))` of the returning wake layers (eq. 2-10) and
+/// its sines and cosines. One harmonic motion has one `m` for every section
+/// of a blade, so these are evaluated once per motion, not once per node.
+#[derive(Clone, Copy, Debug)]
+pub struct WakePhase {
+    /// m.
+    m: f64,
+    /// `m` is an integer: the layers are in phase (the `k → 0` limit differs).
+    in_phase: bool,
+    /// `sin θ`, `cos θ` and `2 sin²(θ/2)`, for `D = e^{kh + iθ} − 1`.
+    sin: f64,
+    cos: f64,
+    two_sin2_half: f64,
+    /// `e^{−iθ}`, for `W = e^{−z}/(1 − e^{−z})`.
+    rotation: c64,
+    /// `D` at `kh = 0` (no inflow: every section's wake is at the blade).
+    d_at_zero: c64,
+}
+
+impl WakePhase {
+    pub fn new(m: f64) -> WakePhase {
+        let frac = frac_about_integer(m);
+        let half_theta = std::f64::consts::PI * frac;
+        let (sin, cos) = (2.0 * half_theta).sin_cos();
+        let sh = half_theta.sin();
+        let theta = 2.0 * std::f64::consts::PI * frac;
+        let mut phase = WakePhase {
+            m,
+            in_phase: frac == 0.0,
+            sin,
+            cos,
+            two_sin2_half: 2.0 * sh * sh,
+            rotation: c64::from_polar(1.0, -theta),
+            d_at_zero: c64::new(0.0, 0.0),
+        };
+        phase.d_at_zero = phase.wake_denominator(0.0);
+        phase
+    }
+
+    /// `D = e^{kh + i2πm} − 1` for `kh ≤ W_FORM_KH`, computed without
+    /// cancellation: `Re D = expm1(kh) cos θ − 2 sin²(θ/2)`, `Im D = e^{kh} sin θ`.
+    fn wake_denominator(&self, kh: f64) -> c64 {
+        c64::new(
+            libm::expm1(kh) * self.cos - self.two_sin2_half,
+            kh.exp() * self.sin,
+        )
+    }
+
+    /// [`loewy`]`(k, h, m)` at this phase's `m`.
+    pub fn deficiency(&self, k: f64, h: f64) -> c64 {
+        let m = self.m;
+        if !k.is_finite() || !m.is_finite() || h.is_nan() || h < 0.0 {
+            return nan_c64();
+        }
+        if k < 0.0 {
+            return WakePhase::new(-m).deficiency(-k, h).conj();
+        }
+        if h == f64::INFINITY {
+            return theodorsen(k);
+        }
+        if k == 0.0 {
+            return if self.in_phase {
+                c64::new(h / (h + std::f64::consts::PI), 0.0)
+            } else {
+                c64::new(1.0, 0.0)
+            };
+        }
+        let kh = k * h;
+        let (kh0, kh1, kj0, kj1) = scaled_bessel(k);
+        let i = c64::i();
+        if kh > W_FORM_KH {
+            let e = (-kh).exp();
+            if e == 0.0 {
+                return theodorsen(k);
+            }
+            let emz = c64::new(e * self.rotation.re, e * self.rotation.im);
+            let w = emz / (1.0 - emz);
+            let num = kh1 + 2.0 * kj1 * w;
+            let den = kh1 + i * kh0 + 2.0 * (kj1 + i * kj0) * w;
+            return cdiv(num, den);
+        }
+        let d = if kh == 0.0 {
+            self.d_at_zero
+        } else {
+            self.wake_denominator(kh)
+        };
+        if k < SMALL_K {
+            // Divide numerator and denominator by s = max(|D|, k) so that
+            // subnormal k and D near resonance cannot underflow to 0/0.
+            let s = d.norm().max(k);
+            let dn = d / s;
+            let kn = k / s;
+            let num = kh1 * dn + k * kn;
+            let den = (kh1 + i * kh0) * dn + 2.0 * c64::new(0.5 * k * kn, kn);
+            return cdiv(num, den);
+        }
+        let num = kh1 * d + 2.0 * kj1;
+        let den = (kh1 + i * kh0) * d + 2.0 * c64::new(kj1, kj0);
+        cdiv(num, den)
+    }
 }
 
 /// The scaled Bessel/Hankel values `(k H0⁽²⁾, k H1⁽²⁾, k J0, k J1)` at `k > 0`.
@@ -99,7 +192,7 @@ pub fn loewy_resonance(k: f64, h: f64, m: f64) -> Option<f64> {
         let one_minus = c64::new(1.0 - e * theta.cos(), e * theta.sin());
         return Some(one_minus.norm() * kh.exp());
     }
-    Some(wake_denominator(kh, m).norm())
+    Some(WakePhase::new(m).wake_denominator(kh).norm())
 }
 
 /// Loewy's lift deficiency function `C(k, h, m)` (thesis eqs. 2-9, 2-10).
@@ -119,51 +212,7 @@ pub fn loewy_resonance(k: f64, h: f64, m: f64) -> Option<f64> {
 ///
 /// The result is finite for every other input.
 pub fn loewy(k: f64, h: f64, m: f64) -> c64 {
-    if !k.is_finite() || !m.is_finite() || h.is_nan() || h < 0.0 {
-        return nan_c64();
-    }
-    if k < 0.0 {
-        return loewy(-k, h, -m).conj();
-    }
-    if h == f64::INFINITY {
-        return theodorsen(k);
-    }
-    if k == 0.0 {
-        return if frac_about_integer(m) == 0.0 {
-            c64::new(h / (h + std::f64::consts::PI), 0.0)
-        } else {
-            c64::new(1.0, 0.0)
-        };
-    }
-    let kh = k * h;
-    let (kh0, kh1, kj0, kj1) = scaled_bessel(k);
-    let i = c64::i();
-    if kh > W_FORM_KH {
-        let e = (-kh).exp();
-        if e == 0.0 {
-            return theodorsen(k);
-        }
-        let theta = 2.0 * std::f64::consts::PI * frac_about_integer(m);
-        let emz = c64::from_polar(e, -theta);
-        let w = emz / (1.0 - emz);
-        let num = kh1 + 2.0 * kj1 * w;
-        let den = kh1 + i * kh0 + 2.0 * (kj1 + i * kj0) * w;
-        return cdiv(num, den);
-    }
-    let d = wake_denominator(kh, m);
-    if k < SMALL_K {
-        // Divide numerator and denominator by s = max(|D|, k) so that
-        // subnormal k and D near resonance cannot underflow to 0/0.
-        let s = d.norm().max(k);
-        let dn = d / s;
-        let kn = k / s;
-        let num = kh1 * dn + k * kn;
-        let den = (kh1 + i * kh0) * dn + 2.0 * c64::new(0.5 * k * kn, kn);
-        return cdiv(num, den);
-    }
-    let num = kh1 * d + 2.0 * kj1;
-    let den = (kh1 + i * kh0) * d + 2.0 * c64::new(kj1, kj0);
-    cdiv(num, den)
+    WakePhase::new(m).deficiency(k, h)
 }
 
 /// Dimensionless wake spacing `h = 2π U_inflow / (Ω b Q)` (thesis eq. 2-10).
