@@ -51,24 +51,17 @@ pub(super) fn normalize_column(
     x: &mut Mat<c64>,
 ) -> Result<(), LinalgError> {
     let n = y.nrows();
-    let mut big = 0.0;
-    let mut at = 0;
-    for i in 0..n {
-        let m = y[(i, j)].modulus() * scale[i];
-        if m > big {
-            big = m;
-            at = i;
-        }
-    }
-    if !(big > 0.0 && big.is_finite()) {
-        return Err(LinalgError::NonFinite);
-    }
+    // Compared squared (no hypot per entry) unless that over- or underflows.
+    let (big, at) = match largest(n, |i| y[(i, j)].abs2() * (scale[i] * scale[i])) {
+        Ok((big2, at)) if big2 > SAFE_SQUARE => (big2.sqrt(), at),
+        _ => largest(n, |i| y[(i, j)].modulus() * scale[i])?,
+    };
     for i in 0..n {
         x[(i, j)] = y[(i, j)].scaled(scale[i] / big);
     }
     let pivot = x[(at, j)];
     let phase = pivot.conj().scaled(1.0 / pivot.modulus());
-    let norm = norm2((0..n).map(|i| x[(i, j)].modulus()));
+    let norm = norm2_fast((0..n).map(|i| x[(i, j)]));
     for i in 0..n {
         x[(i, j)] = (x[(i, j)] * phase).scaled(1.0 / norm);
     }

@@ -2,7 +2,7 @@
 
 use super::eigen::normalize_column;
 use super::{
-    all_finite, norm2, norm2_fast, pow2_near, Eigen, LinalgError, Scalar, EIG_RESIDUAL_TOL,
+    all_finite, modulus_fast, norm2_fast, pow2_near, Eigen, LinalgError, Scalar, EIG_RESIDUAL_TOL,
 };
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::gevd::gen_hessenberg::generalized_hessenberg;
@@ -19,16 +19,18 @@ use faer::{c64, Auto, Conj, Mat, MatRef, Par};
 /// the factor one.
 fn equilibrate(a: MatRef<'_, c64>, b: MatRef<'_, c64>) -> (f64, Vec<f64>, Vec<f64>) {
     let n = a.nrows();
-    let fro = |m: MatRef<'_, c64>| {
-        norm2((0..n).flat_map(move |j| (0..n).map(move |i| m[(i, j)].modulus())))
-    };
+    let fro =
+        |m: MatRef<'_, c64>| norm2_fast((0..n).flat_map(move |j| (0..n).map(move |i| m[(i, j)])));
     let (na, nb) = (fro(a), fro(b));
     let s = if na > 0.0 && nb > 0.0 {
         pow2_near(na / nb)
     } else {
         1.0
     };
-    let entry = |i: usize, j: usize| a[(i, j)].modulus() + s * b[(i, j)].modulus();
+    // The factors are powers of two: moduli to a rounding error suffice.
+    let sizes = Mat::<f64>::from_fn(n, n, |i, j| {
+        modulus_fast(a[(i, j)]) + s * modulus_fast(b[(i, j)])
+    });
     let factor = |big: f64| {
         if big > 0.0 && big.is_finite() {
             pow2_near(1.0 / big)
@@ -37,10 +39,10 @@ fn equilibrate(a: MatRef<'_, c64>, b: MatRef<'_, c64>) -> (f64, Vec<f64>, Vec<f6
         }
     };
     let r: Vec<f64> = (0..n)
-        .map(|i| factor((0..n).map(|j| entry(i, j)).fold(0.0, f64::max)))
+        .map(|i| factor((0..n).map(|j| sizes[(i, j)]).fold(0.0, f64::max)))
         .collect();
     let c: Vec<f64> = (0..n)
-        .map(|j| factor((0..n).map(|i| r[i] * entry(i, j)).fold(0.0, f64::max)))
+        .map(|j| factor((0..n).map(|i| r[i] * sizes[(i, j)]).fold(0.0, f64::max)))
         .collect();
     (s, r, c)
 }
@@ -135,9 +137,8 @@ fn back_substitute(
     beta: &[c64],
 ) -> Mat<c64> {
     let n = s.nrows();
-    let fro = |m: MatRef<'_, c64>| {
-        norm2((0..n).flat_map(move |j| (0..n).map(move |i| m[(i, j)].modulus())))
-    };
+    let fro =
+        |m: MatRef<'_, c64>| norm2_fast((0..n).flat_map(move |j| (0..n).map(move |i| m[(i, j)])));
     let (ns, nt) = (fro(s).max(f64::MIN_POSITIVE), fro(t).max(f64::MIN_POSITIVE));
     let mut x = Mat::<c64>::zeros(n, n);
     for j in 0..n {
@@ -149,21 +150,24 @@ fn back_substitute(
         };
         let dmin = (f64::EPSILON * (b.modulus() * ns).max(a.modulus() * nt)).max(f64::MIN_POSITIVE);
         x[(j, j)] = c64::new(1.0, 0.0);
+        // The largest |x_kj| so far, k = i..=j.
+        let mut big = 1.0_f64;
         for i in (0..j).rev() {
             let mut sum = c64::new(0.0, 0.0);
             for k in i + 1..=j {
                 sum += (b * s[(i, k)] - a * t[(i, k)]) * x[(k, j)];
             }
             let mut d = b * s[(i, i)] - a * t[(i, i)];
-            if d.modulus() < dmin {
+            if modulus_fast(d) < dmin {
                 d = c64::new(dmin, 0.0);
             }
             x[(i, j)] = -(sum / d);
-            let big = (i..=j).map(|k| x[(k, j)].modulus()).fold(0.0, f64::max);
+            big = big.max(modulus_fast(x[(i, j)]));
             if big > 1e100 {
                 for k in i..=j {
                     x[(k, j)] = x[(k, j)].scaled(1.0 / big);
                 }
+                big = (i..=j).map(|k| modulus_fast(x[(k, j)])).fold(0.0, f64::max);
             }
         }
     }
@@ -255,6 +259,7 @@ pub(super) fn generalized_impl(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::linalg::norm2;
     use crate::linalg::test_util::*;
     use crate::linalg::{eig_complex, solve_complex};
 

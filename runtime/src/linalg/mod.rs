@@ -143,6 +143,17 @@ fn norm2_fast<T: Scalar>(values: impl Iterator<Item = T> + Clone) -> f64 {
     }
 }
 
+/// |x| as √(|x|²) where the square neither overflows nor underflows (to a
+/// rounding error of the scaled modulus, without its hypot), else |x|.
+fn modulus_fast(x: c64) -> f64 {
+    let square = x.abs2();
+    if square.is_finite() && square > SAFE_SUM_OF_SQUARES {
+        square.sqrt()
+    } else {
+        x.modulus()
+    }
+}
+
 /// Below this a sum of squares may have lost accuracy to underflow (and zero
 /// is left to the scaled norm too, which returns it exactly).
 const SAFE_SUM_OF_SQUARES: f64 = 1e-250;
