@@ -281,6 +281,30 @@ mod tests {
         }
     }
 
+    /// One phase serves every section and reduced frequency of a motion:
+    /// evaluated at many (k, h) in turn, it matches eq. 2-9 at each, in both
+    /// forms of W (kh below and above 1) and at h = 0 (no inflow, exact
+    /// resonance at integer m).
+    #[test]
+    fn one_phase_serves_every_node() {
+        for &m in &[0.0, 0.25, 0.5, 1.3, -0.7] {
+            let phase = WakePhase::new(m);
+            for &k in &[0.02, 0.1, 0.4, 1.0, 3.0] {
+                for &h in &[0.0, 0.3, 1.5, 4.0] {
+                    let a = phase.deficiency(k, h);
+                    let b = if h == 0.0 && m.fract() == 0.0 {
+                        // Exact resonance: the wake-dominated limit J1/(J1 + iJ0).
+                        c64::new(libm::j1(k), 0.0) / c64::new(libm::j1(k), libm::j0(k))
+                    } else {
+                        loewy_literal(k, h.max(1e-300), m)
+                    };
+                    assert!((a - b).norm() < 1e-12, "({k},{h},{m}): {a} vs {b}");
+                    assert_eq!(a, loewy(k, h, m));
+                }
+            }
+        }
+    }
+
     #[test]
     fn infinite_spacing_is_theodorsen() {
         for &k in &[1e-13, 0.01, 0.1, 0.5, 1.0, 5.0, 20.0] {

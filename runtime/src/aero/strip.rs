@@ -384,6 +384,53 @@ mod tests {
         }
     }
 
+    /// A blade at rest in a uniform stream is a wing: the quadrature loads of
+    /// [`rotor_force`] (nodes multiplied out chunk by chunk) equal the exact
+    /// generated kernels of [`wing_force`] on the NREL 5 MW blade (17
+    /// segments, 272 nodes: four full chunks and a partial one; the
+    /// integrand is a polynomial of degree ≤ 30 on each segment, which 16
+    /// Gauss nodes integrate exactly).
+    #[test]
+    fn rotor_quadrature_of_a_uniform_stream_is_the_wing_kernels() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../cases/nrel-5mw.toml");
+        let c = case::load(&path, &[]).expect("the shipped case");
+        let model = Model::new(&c).unwrap();
+        let q = SpanQuadrature::new(&c.span, &model.basis, DEFAULT_NODES);
+        assert!(q.nodes.len() > 4 * NODE_CHUNK && q.nodes.len() % NODE_CHUNK != 0);
+        let (rho, speed) = (1.225, 40.0);
+        let at = Operating::rotor(0.0, speed);
+        for omega in [0.7, 3.0, 25.0] {
+            let exact = wing_force(
+                &model.integrator,
+                &model.basis,
+                rho,
+                speed,
+                omega,
+                &theodorsen,
+            );
+            let quad = rotor_force(
+                &q,
+                model.basis.nw,
+                model.basis.nt,
+                rho,
+                omega,
+                &at,
+                &|k, _| theodorsen(k),
+            );
+            let n = exact.nrows();
+            let scale = (0..n).map(|i| exact[(i, i)].norm()).fold(0.0, f64::max);
+            for i in 0..n {
+                for j in 0..n {
+                    let e = (quad[(i, j)] - exact[(i, j)]).norm();
+                    assert!(
+                        e <= 1e-11 * scale,
+                        "ω = {omega}, ({i}, {j}): {e:.2e} of {scale:.2e}"
+                    );
+                }
+            }
+        }
+    }
+
     /// The classical typical section of Hodges & Pierce ("Introduction to
     /// Structural Dynamics and Aeroelasticity", 2nd ed., section 5.6: a = −1/5,
     /// e = −1/10, μ = 20, r² = 6/25, σ = ω_h/ω_θ = 2/5) flutters at
