@@ -396,7 +396,7 @@ mod tests {
         let c = case::load(&path, &[]).expect("the shipped case");
         let model = Model::new(&c).unwrap();
         let q = SpanQuadrature::new(&c.span, &model.basis, DEFAULT_NODES);
-        assert!(q.nodes.len() > 4 * NODE_CHUNK && q.nodes.len() % NODE_CHUNK != 0);
+        assert!(q.nodes.len() > 4 * NODE_CHUNK && !q.nodes.len().is_multiple_of(NODE_CHUNK));
         let (rho, speed) = (1.225, 40.0);
         let at = Operating::rotor(0.0, speed);
         for omega in [0.7, 3.0, 25.0] {
