@@ -158,10 +158,25 @@ fn modulus_fast(x: c64) -> f64 {
 /// is left to the scaled norm too, which returns it exactly).
 const SAFE_SUM_OF_SQUARES: f64 = 1e-250;
 
-/// The power of two nearest to `x` (> 0, finite), so that scaling by it is exact.
+/// The power of two nearest to `x` (> 0, finite) on a log scale,
+/// 2^round(log₂ x), so that scaling by it is exact; exponents clamped to
+/// ±1000. A normal `x = μ 2^e` (μ ∈ [1, 2)) gives 2^e below μ = √2 and
+/// 2^(e+1) from it, read off the bits (no logarithm: the equilibration of
+/// every pencil takes 2n of these).
 fn pow2_near(x: f64) -> f64 {
-    let e = x.log2().round().clamp(-1000.0, 1000.0);
-    2.0_f64.powi(e as i32)
+    let e = if x.is_normal() && x > 0.0 {
+        let bits = x.to_bits();
+        let e = ((bits >> 52) & 0x7ff) as i32 - 1023;
+        let mantissa = f64::from_bits((bits & ((1 << 52) - 1)) | (1023 << 52));
+        if mantissa >= std::f64::consts::SQRT_2 {
+            e + 1
+        } else {
+            e
+        }
+    } else {
+        x.log2().round().clamp(-1000.0, 1000.0) as i32
+    };
+    2.0_f64.powi(e.clamp(-1000, 1000))
 }
 
 /// Eigenvalues and right eigenvectors of a non-symmetric matrix.
@@ -212,6 +227,30 @@ pub fn product(a: MatRef<'_, f64>, b: MatRef<'_, f64>) -> Mat<f64> {
 mod tests {
     use super::*;
     use test_util::*;
+
+    /// 2^round(log₂ x) from the bits: a power of two within a factor √2 of
+    /// x, the logarithm's answer away from the midpoint μ = √2, and the
+    /// clamped exponent outside the normal range.
+    #[test]
+    fn nearest_power_of_two() {
+        let mut rng = Rng(5);
+        for _ in 0..20000 {
+            let x = 10f64.powf(300.0 * rng.next()) * (1.0 + rng.next().abs());
+            let p = pow2_near(x);
+            let ratio = x / p;
+            assert_eq!(p.to_bits() & ((1 << 52) - 1), 0, "{x}: {p}");
+            assert!((std::f64::consts::FRAC_1_SQRT_2..std::f64::consts::SQRT_2).contains(&ratio));
+            if (ratio.log2().abs() - 0.5).abs() > 1e-9 {
+                assert_eq!(p, 2.0_f64.powi(x.log2().round() as i32), "{x}");
+            }
+        }
+        let sqrt2 = std::f64::consts::SQRT_2;
+        assert_eq!(pow2_near(sqrt2 * 8.0), 16.0);
+        assert_eq!(pow2_near(sqrt2 * 8.0 * (1.0 - 1e-15)), 8.0);
+        assert_eq!(pow2_near(1.0), 1.0);
+        assert_eq!(pow2_near(f64::MAX), 2.0_f64.powi(1000));
+        assert_eq!(pow2_near(1e-310), 2.0_f64.powi(-1000));
+    }
 
     #[test]
     fn errors_on_bad_input() {
