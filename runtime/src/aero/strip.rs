@@ -347,7 +347,8 @@ pub fn rotor_force(
 }
 
 /// Quadrature nodes whose loads are multiplied out together in
-/// [`rotor_force`]: 2n × 64 values stay in the first-level caches.
+/// [`rotor_force`]: P and Q stay in cache (2n × 64 values each, 28 kB at
+/// n = 28) and are allocated once per call, however many nodes a span has.
 const NODE_CHUNK: usize = 64;
 
 #[cfg(test)]
