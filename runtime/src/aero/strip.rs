@@ -20,8 +20,7 @@ use crate::model::Model;
 use crate::operating::Operating;
 use crate::quadrature::{SpanQuadrature, DEFAULT_NODES};
 use crate::section::Section;
-use faer::linalg::matmul::matmul;
-use faer::{c64, Accum, Mat, Par};
+use faer::{c64, Mat};
 use std::sync::OnceLock;
 
 /// Below this distance from resonance, |e^{kh + i2πm} − 1|, the returning
@@ -280,76 +279,58 @@ pub fn rotor_force(
     deficiency: &dyn Fn(f64, &Section) -> c64,
 ) -> Mat<c64> {
     let n = nw + nt;
-    let nodes = &quadrature.nodes;
+    let nodes = quadrature.nodes.len();
     let (w, theta) = quadrature.shape_matrices();
-    if nodes.is_empty() || w.ncols() != nw || theta.ncols() != nt {
+    if nodes == 0 || w.ncols() != nw || theta.ncols() != nt {
         return Mat::zeros(n, n);
     }
-    // The W rows of F are Σ W(x_k) p_kᵀ and the Θ rows Σ Θ(x_k) q_kᵀ, with
-    // p_k = −(L_h W, L_θ Θ)(x_k) w_k and q_k = (M_h W, M_θ Θ)(x_k) w_k the
-    // node loads per unit coordinate times the weight. With the real and
-    // imaginary parts of p_k (q_k) stacked as column k of P (Q), 2n × nodes,
-    // the transposed row blocks are the real products P W and Q Θ, summed
-    // over chunks of nodes that stay in cache.
-    let mut fw = Mat::<f64>::zeros(2 * n, nw);
-    let mut ft = Mat::<f64>::zeros(2 * n, nt);
-    let chunk = NODE_CHUNK.min(nodes.len());
-    let mut p = Mat::<f64>::zeros(2 * n, chunk);
-    let mut q = Mat::<f64>::zeros(2 * n, chunk);
-    for start in (0..nodes.len()).step_by(chunk) {
-        let end = (start + chunk).min(nodes.len());
-        for (c, node) in nodes[start..end].iter().enumerate() {
-            let s = &node.section;
-            let b = s.half_chord();
-            let u = at.speed_at(node.r);
-            let c_k = if u > 0.0 {
-                deficiency(b * omega / u, s)
-            } else {
-                c64::new(0.5, 0.0)
-            };
-            let [l_h, l_t, m_h, m_t] =
-                section_coefficients(rho, b, s.elastic_axis, u.max(0.0), omega, c_k);
-            let wt = node.weight;
-            let (l_h, l_t, m_h, m_t) = (-l_h * wt, -l_t * wt, m_h * wt, m_t * wt);
-            let (mut pc, mut qc) = (p.col_mut(c), q.col_mut(c));
-            for (j, &x) in node.w.iter().enumerate() {
-                pc[j] = l_h.re * x;
-                pc[n + j] = l_h.im * x;
-                qc[j] = m_h.re * x;
-                qc[n + j] = m_h.im * x;
-            }
-            for (j, &x) in node.theta.iter().enumerate() {
-                pc[nw + j] = l_t.re * x;
-                pc[n + nw + j] = l_t.im * x;
-                qc[nw + j] = m_t.re * x;
-                qc[n + nw + j] = m_t.im * x;
-            }
+    // F[W rows] = Wᵀ P_W and F[Θ rows] = Θᵀ P_Θ, with W, Θ the shape values
+    // at the nodes (nodes × nw, nodes × nt) and P the node loads per unit
+    // coordinate times the weight: real and imaginary parts as real products.
+    let mut p = [
+        Mat::<f64>::zeros(nodes, n),
+        Mat::<f64>::zeros(nodes, n),
+        Mat::<f64>::zeros(nodes, n),
+        Mat::<f64>::zeros(nodes, n),
+    ];
+    for (k, node) in quadrature.nodes.iter().enumerate() {
+        let s = &node.section;
+        let b = s.half_chord();
+        let u = at.speed_at(node.r);
+        let c = if u > 0.0 {
+            deficiency(b * omega / u, s)
+        } else {
+            c64::new(0.5, 0.0)
+        };
+        let [l_h, l_t, m_h, m_t] =
+            section_coefficients(rho, b, s.elastic_axis, u.max(0.0), omega, c);
+        let wt = node.weight;
+        let (l_h, l_t, m_h, m_t) = (-l_h * wt, -l_t * wt, m_h * wt, m_t * wt);
+        for j in 0..nw {
+            let x = node.w[j];
+            p[0][(k, j)] = l_h.re * x;
+            p[1][(k, j)] = l_h.im * x;
+            p[2][(k, j)] = m_h.re * x;
+            p[3][(k, j)] = m_h.im * x;
         }
-        let used = end - start;
-        for (dst, lhs, shapes) in [(&mut fw, &p, w), (&mut ft, &q, theta)] {
-            matmul(
-                dst.as_mut(),
-                Accum::Add,
-                lhs.subcols(0, used),
-                shapes.subrows(start, used),
-                1.0,
-                Par::Seq,
-            );
+        for j in 0..nt {
+            let x = node.theta[j];
+            p[0][(k, nw + j)] = l_t.re * x;
+            p[1][(k, nw + j)] = l_t.im * x;
+            p[2][(k, nw + j)] = m_t.re * x;
+            p[3][(k, nw + j)] = m_t.im * x;
         }
     }
+    let (wr, wi) = (w.transpose() * &p[0], w.transpose() * &p[1]);
+    let (tr, ti) = (theta.transpose() * &p[2], theta.transpose() * &p[3]);
     Mat::from_fn(n, n, |i, j| {
         if i < nw {
-            c64::new(fw[(j, i)], fw[(n + j, i)])
+            c64::new(wr[(i, j)], wi[(i, j)])
         } else {
-            c64::new(ft[(j, i - nw)], ft[(n + j, i - nw)])
+            c64::new(tr[(i - nw, j)], ti[(i - nw, j)])
         }
     })
 }
-
-/// Quadrature nodes whose loads are multiplied out together in
-/// [`rotor_force`]: P and Q stay in cache (2n × 64 values each, 28 kB at
-/// n = 28) and are allocated once per call, however many nodes a span has.
-const NODE_CHUNK: usize = 64;
 
 #[cfg(test)]
 mod tests {
@@ -386,18 +367,16 @@ mod tests {
     }
 
     /// A blade at rest in a uniform stream is a wing: the quadrature loads of
-    /// [`rotor_force`] (nodes multiplied out chunk by chunk) equal the exact
-    /// generated kernels of [`wing_force`] on the NREL 5 MW blade (17
-    /// segments, 272 nodes: four full chunks and a partial one; the
-    /// integrand is a polynomial of degree ≤ 30 on each segment, which 16
-    /// Gauss nodes integrate exactly).
+    /// [`rotor_force`] equal the exact generated kernels of [`wing_force`] on
+    /// the NREL 5 MW blade (17 segments, 272 nodes; the integrand is a
+    /// polynomial of degree ≤ 30 on each segment, which 16 Gauss nodes
+    /// integrate exactly).
     #[test]
     fn rotor_quadrature_of_a_uniform_stream_is_the_wing_kernels() {
         let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../cases/nrel-5mw.toml");
         let c = case::load(&path, &[]).expect("the shipped case");
         let model = Model::new(&c).unwrap();
         let q = SpanQuadrature::new(&c.span, &model.basis, DEFAULT_NODES);
-        assert!(q.nodes.len() > 4 * NODE_CHUNK && !q.nodes.len().is_multiple_of(NODE_CHUNK));
         let (rho, speed) = (1.225, 40.0);
         let at = Operating::rotor(0.0, speed);
         for omega in [0.7, 3.0, 25.0] {
