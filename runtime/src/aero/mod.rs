@@ -38,13 +38,6 @@ pub trait HarmonicAero: Sync {
     fn caveat(&self, _omega: f64, _at: &Operating) -> Option<String> {
         None
     }
-
-    /// Whether F(ω) has resonances (Loewy's returning wake), where a
-    /// frequency iteration can have two solutions per mode and which one it
-    /// settles on depends on its path.
-    fn resonates(&self) -> bool {
-        false
-    }
 }
 
 /// A time-domain theory: the state-space model of a structure at an

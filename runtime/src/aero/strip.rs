@@ -73,10 +73,6 @@ impl HarmonicAero for StripTheory<'_> {
         })
     }
 
-    fn resonates(&self) -> bool {
-        matches!(self.deficiency, Deficiency::Loewy { .. })
-    }
-
     /// Loewy's C(k, h, m) near resonance at three-quarter radius.
     fn caveat(&self, omega: f64, at: &Operating) -> Option<String> {
         let Deficiency::Loewy {

@@ -123,10 +123,8 @@ impl FrequencyDependent for AtPoint<'_, '_> {
         (self.roots_at)(self.point, parameter, omega)
     }
 
-    /// None where the theory resonates: the full solves' choice between
-    /// two solutions is kept, not the one the Newton path reaches.
     fn local_root(&self, parameter: f64, omega: f64, start: &Candidate) -> Option<Root> {
-        let local = self.local.filter(|_| !self.point.aero.resonates())?;
+        let local = self.local?;
         let s = (local.value)(start.frequency, start.damping);
         let mut steps = 0;
         let converged =
