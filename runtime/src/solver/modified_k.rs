@@ -34,11 +34,12 @@ pub fn modified_k<'a>(plant: &'a dyn Plant, aero: &'a dyn HarmonicAero) -> Itera
     Iterated::new(
         plant, aero, roots_at,
         // A full solve at every iterate. Newton steps on each eigenpair (as
-        // the p-k method takes) agree to 1e-9 on Couch's blade and make
-        // loewy-k 2.4× faster, but on the NREL 5 MW blade, where Loewy's wake
-        // is near resonance and the iteration has two solutions per mode,
-        // they settle modes 3 and 4 on other solutions than the validated
-        // full solves (two more flutter points, 28.49 and 35.97 rpm).
+        // the p-k method takes) agree to 1e-9 on Couch's blade and make it
+        // 2.4× faster, but where the iteration has two solutions per mode
+        // they settle on other solutions than the validated full solves:
+        // NREL 5 MW loewy-k (Loewy's wake near resonance) gains two flutter
+        // points, 28.49 and 35.97 rpm, and the IEA 15 MW blade's third
+        // theodorsen-k point moves from 22.26 to 22.63 rpm.
         None, SETTINGS,
     )
 }
