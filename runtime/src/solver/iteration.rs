@@ -9,8 +9,9 @@
 //! Newton steps from the previous one ([`super::newton`]) instead of the
 //! tracker's choice among all roots of a full eigen solve; the converged
 //! roots stand only if the tracker, given them all, assigns each to its own
-//! mode, and otherwise the point falls back to full solves. Iterated one at a time, two
-//! modes can settle on the same root (and a third mode be lost) where roots
+//! mode, and otherwise the point falls back to full solves.
+//!
+//! Iterated one at a time, two modes can settle on the same root (and a third mode be lost) where roots
 //! come close; that is detected, and the point is then solved again root by
 //! root in frequency rank: the r-th oscillatory root's frequency ω_r(ω) is a
 //! continuous function of ω (an order statistic of continuous functions), so
