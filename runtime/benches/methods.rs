@@ -7,7 +7,7 @@
 //! `cargo bench -p aeroflutter --bench methods` (add `-- --quick` for a
 //! short run).
 
-use aeroflutter::aero::Theory;
+use aeroflutter::aero::{StateSpace, Theory};
 use aeroflutter::case::{self, Case, FlutterSettings, Method};
 use aeroflutter::flutter::{analyse, execute};
 use aeroflutter::linalg;
@@ -39,6 +39,15 @@ fn bare_solve(problem: &FlutterProblem) -> impl Fn() -> usize {
         Theory::StateSpace(aero) => {
             let a = aero.model(&structure, &at).and_then(|m| m.system_matrix());
             (Some(a.expect("a regular state matrix")), None)
+        }
+        Theory::Harmonic(aero) if problem.settings.method == Method::TheodorsenPk => {
+            // The p-k iterate's state matrix, aerodynamics frozen at ω₂.
+            let w = problem.start.frequencies[1];
+            let f = aero.force(w, &at);
+            let c = Mat::from_fn(n, n, |i, j| -f[(i, j)].im / w);
+            let k = Mat::from_fn(n, n, |i, j| structure.stiffness[(i, j)] - f[(i, j)].re);
+            let a = StateSpace::second_order(&structure.mass, &c, &k).system_matrix();
+            (Some(a.expect("a regular p-k state matrix")), None)
         }
         Theory::Harmonic(aero) => {
             let f = aero.force(problem.start.frequencies[1], &at);

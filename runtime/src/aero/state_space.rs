@@ -32,6 +32,22 @@ pub struct StateSpace {
 }
 
 impl StateSpace {
+    /// M q̈ + C q̇ + K q = 0: a model without aerodynamic states.
+    pub fn second_order(m: &Mat<f64>, c: &Mat<f64>, k: &Mat<f64>) -> StateSpace {
+        let n = m.nrows();
+        StateSpace {
+            m: m.clone(),
+            c: c.clone(),
+            k: k.clone(),
+            d: Mat::zeros(n, 0),
+            mz: Mat::zeros(0, n),
+            cz: Mat::zeros(0, n),
+            kz: Mat::zeros(0, n),
+            ez: Mat::zeros(0, 0),
+            gz: Mat::zeros(0, 0),
+        }
+    }
+
     /// Every block times `f` of its degree in `h` (the speed scaling of
     /// [`UnitModel::at`], or its derivative).
     pub(crate) fn scaled(&self, h: &Homogeneity, f: impl Fn(i32) -> f64) -> StateSpace {

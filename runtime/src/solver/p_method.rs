@@ -31,19 +31,8 @@ pub fn second_order_roots(
     k: &Mat<f64>,
     parameter: f64,
 ) -> Result<Vec<Root>, AnalysisError> {
-    let n = m.nrows();
-    let s = StateSpace {
-        m: m.clone(),
-        c: c.clone(),
-        k: k.clone(),
-        d: Mat::zeros(n, 0),
-        mz: Mat::zeros(0, n),
-        cz: Mat::zeros(0, n),
-        kz: Mat::zeros(0, n),
-        ez: Mat::zeros(0, 0),
-        gz: Mat::zeros(0, 0),
-    };
-    state_roots(&s.system_matrix()?, n, parameter)
+    let s = StateSpace::second_order(m, c, k);
+    state_roots(&s.system_matrix()?, m.nrows(), parameter)
 }
 
 /// The p method over any state-space theory.
