@@ -235,6 +235,66 @@ fn goland_theodorsen_k_matches_central_differences_and_scaling() {
     scaling_laws(&s);
 }
 
+/// pitt-peters-p on the Goland wing (V_ref = U, the fixed wing's flow):
+/// every sensitivity against central differences, and the scaling laws.
+#[test]
+fn goland_pitt_peters_p_matches_central_differences_and_scaling() {
+    let s = check_all(&shipped(
+        "goland.toml",
+        &["analysis.method=\"pitt-peters-p\""],
+    ));
+    scaling_laws(&s);
+}
+
+/// Every property of one segment (the one of the largest sensitivity), the
+/// air density and the forward speed, against central differences.
+fn check_segment(c: &Case, s: &SensitivityAnalysis) {
+    let segment = s
+        .flutter
+        .iter()
+        .find_map(|e| match e.parameter {
+            Parameter::Section { segment, .. } => Some(segment),
+            _ => None,
+        })
+        .expect("a section property");
+    let mut chosen: Vec<Parameter> = Property::ALL
+        .iter()
+        .map(|&property| Parameter::Section { segment, property })
+        .collect();
+    chosen.extend([Parameter::AirDensity, Parameter::ForwardSpeed]);
+    assert!(chosen
+        .iter()
+        .all(|p| s.flutter.iter().any(|e| e.parameter == *p)));
+    check_some(c, s, &chosen, 0);
+}
+
+/// pitt-peters-p on the Couch blade in hover (V_ref = ΩR, swept over Ω):
+/// the scaling laws over every parameter, and central differences of every
+/// property of the segment that matters most, the air density and the
+/// forward speed U∞ (whose derivative moves the blade flow's edgewise ratio
+/// 1 + μ), of the flutter and the divergence point.
+#[test]
+fn couch_pitt_peters_p_matches_central_differences_and_scaling() {
+    let c = shipped("couch.toml", &["analysis.method=\"pitt-peters-p\""]);
+    let s = sensitivity::analyse(&c).expect("the sensitivities");
+    assert!(s.divergence.is_some());
+    scaling_laws(&s);
+    check_segment(&c, &s);
+}
+
+/// peters-he-p (3 states) on the NREL 5 MW blade in hover: as the Couch
+/// blade's pitt-peters-p.
+#[test]
+fn nrel_peters_he_p_matches_central_differences_and_scaling() {
+    let c = shipped(
+        "nrel-5mw.toml",
+        &["analysis.method=\"peters-he-p\"", "analysis.states=3"],
+    );
+    let s = sensitivity::analyse(&c).expect("the sensitivities");
+    scaling_laws(&s);
+    check_segment(&c, &s);
+}
+
 #[test]
 fn nrel_wagner_p_matches_central_differences_and_scaling() {
     let s = check_all(&shipped("nrel-5mw.toml", &[]));

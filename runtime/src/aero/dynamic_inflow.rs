@@ -18,8 +18,9 @@
 //! function (group `dynamic_inflow` of the generator's `integrands`, where
 //! the weights and signs are defined).
 
-use super::finite_state::{quasi_steady, LoadModel};
+use super::finite_state::{quasi_steady_with, AddBlock, LoadModel};
 use super::inflow::{self, Flow, InflowModel};
+use super::section_blocks::{Block, InflowBlock};
 use super::state_space::{Homogeneity, UnitModel, UnitModels};
 use super::{StateSpace, StateSpaceAero};
 use crate::basis::Integrator;
@@ -29,7 +30,7 @@ use crate::model::Model;
 use crate::operating::{Operating, SpeedField};
 use crate::structure::Structure;
 use faer::Mat;
-use kernels::dynamic_inflow::{self as blocks, Inputs};
+use kernels::dynamic_inflow::Inputs;
 use std::f64::consts::PI;
 use std::sync::OnceLock;
 
@@ -55,9 +56,49 @@ pub fn state_space(
     inflow: &InflowModel,
 ) -> StateSpace {
     let basis = &structure.basis;
+    let lifting_line = |block: Block, lag_terms, inputs: &[_], out: &mut Mat<f64>, at| {
+        integrator.block(basis, lag_terms, block.kernel(), inputs, out, at);
+    };
+    let inflow_block = |block: InflowBlock, inputs: &[Inputs], out: &mut Mat<f64>, at| {
+        integrator.block(basis, 0, block.kernel(), inputs, out, at);
+    };
+    let add = Assembly {
+        lifting_line: &lifting_line,
+        inflow: &inflow_block,
+    };
+    state_space_with(&add, structure, integrator, rho, at, inflow)
+}
+
+/// How [`state_space_with`] adds a block of the dynamic-inflow group.
+pub(crate) type AddInflowBlock<'f> =
+    &'f dyn Fn(InflowBlock, &[Inputs], &mut Mat<f64>, (usize, usize));
+
+/// How [`state_space_with`] adds each block: the generated blocks
+/// themselves ([`state_space`]), or their derivatives.
+pub(crate) struct Assembly<'f> {
+    /// The quasi-steady loads of the lifting line.
+    pub lifting_line: AddBlock<'f>,
+    /// The coupling to the inflow states.
+    pub inflow: AddInflowBlock<'f>,
+}
+
+/// [`state_space`] with the blocks added by `add`; the inflow model's own
+/// matrices (apparent mass M_in into E_z, D_in into G_z) are added as they
+/// are, so a derivative passes their derivatives (zero for a section
+/// property: they depend on the flow alone).
+pub(crate) fn state_space_with(
+    add: &Assembly,
+    structure: &Structure,
+    integrator: &Integrator,
+    rho: f64,
+    at: &Frozen,
+    inflow: &InflowModel,
+) -> StateSpace {
+    let basis = &structure.basis;
     let n = basis.size();
     let nz = inflow.len();
-    let (m, c, k) = quasi_steady(
+    let (m, c, k) = quasi_steady_with(
+        add.lifting_line,
         structure,
         integrator,
         rho,
@@ -89,8 +130,8 @@ pub fn state_space(
             continue;
         }
         let inputs = inputs(phi, &[], 0.0, t);
-        integrator.block(basis, 0, blocks::state_lift_w, &inputs, &mut d, (0, j));
-        integrator.block(basis, 0, blocks::state_lift_t, &inputs, &mut d, (0, j));
+        (add.inflow)(InflowBlock::StateLiftW, &inputs, &mut d, (0, j));
+        (add.inflow)(InflowBlock::StateLiftT, &inputs, &mut d, (0, j));
     }
 
     // Inflow ← lift: p_n = tₙ/(ρV_ref²R²) ∫ L φₙ dr.
@@ -105,22 +146,15 @@ pub fn state_space(
             continue;
         }
         let row = inputs(phi, &[], f, 0.0);
-        integrator.block(basis, 0, blocks::forcing_velocity_w, &row, &mut cz, (i, 0));
-        integrator.block(basis, 0, blocks::forcing_velocity_t, &row, &mut cz, (i, 0));
-        integrator.block(
-            basis,
-            0,
-            blocks::forcing_displacement_t,
-            &row,
-            &mut kz,
-            (i, 0),
-        );
+        (add.inflow)(InflowBlock::ForcingVelocityW, &row, &mut cz, (i, 0));
+        (add.inflow)(InflowBlock::ForcingVelocityT, &row, &mut cz, (i, 0));
+        (add.inflow)(InflowBlock::ForcingDisplacementT, &row, &mut kz, (i, 0));
         for (j, phj) in shapes.iter().enumerate() {
             if trig[j] == 0.0 {
                 continue;
             }
             let cell = inputs(phi, phj, f, trig[j]);
-            integrator.block(basis, 0, blocks::forcing_inflow, &cell, &mut gz, (i, j));
+            (add.inflow)(InflowBlock::ForcingInflow, &cell, &mut gz, (i, j));
         }
     }
     let ez = Mat::<f64>::from_fn(nz, nz, |i, j| at.radius / vref * inflow.mass[(i, j)]);
@@ -219,7 +253,7 @@ pub struct InflowTheory<'a> {
 /// the inflow's lift (U V_ref) as U², the forcing of the inflow by the
 /// displacements and by the inflow itself (U²/V_ref², U V_ref/V_ref²) as U⁰,
 /// by the velocities (U/V_ref²) and the inflow mass (R/V_ref) as U⁻¹.
-const DEGREES: Homogeneity = Homogeneity {
+pub(crate) const DEGREES: Homogeneity = Homogeneity {
     m: 0,
     c: 1,
     k: 2,
@@ -268,15 +302,26 @@ impl StateSpaceAero for InflowTheory<'_> {
 impl InflowTheory<'_> {
     /// The model assembled block by block.
     fn assemble(&self, structure: &Structure, at: &Operating) -> Result<StateSpace, AnalysisError> {
+        let (frozen, model) = self.frozen(at)?;
+        Ok(state_space(
+            structure,
+            &self.model.integrator,
+            self.model.case.air_density,
+            &frozen,
+            &model,
+        ))
+    }
+
+    /// The frozen blade and the inflow model at an operating point.
+    pub(crate) fn frozen(&self, at: &Operating) -> Result<(Frozen, InflowModel), AnalysisError> {
         let span = &self.model.case.span;
-        let on_rotor;
         let (reference_speed, model) = if at.rotor_speed == 0.0 {
             let model = self
                 .at_rest
                 .get_or_init(|| self.inflow(&Flow::fixed_wing()))
                 .as_ref()
                 .map_err(|e| AnalysisError(e.clone()))?;
-            (at.forward_speed, model)
+            (at.forward_speed, model.clone())
         } else {
             let flow = blade_flow(
                 at.rotor_speed,
@@ -284,8 +329,10 @@ impl InflowTheory<'_> {
                 span.tip,
                 self.inflow_ratio,
             );
-            on_rotor = self.inflow(&flow).map_err(AnalysisError)?;
-            (at.rotor_speed * span.tip, &on_rotor)
+            (
+                at.rotor_speed * span.tip,
+                self.inflow(&flow).map_err(AnalysisError)?,
+            )
         };
         let frozen = Frozen {
             speed: at.speed_field(span),
@@ -293,13 +340,7 @@ impl InflowTheory<'_> {
             radius: span.tip,
             azimuth: at.azimuth,
         };
-        Ok(state_space(
-            structure,
-            &self.model.integrator,
-            self.model.case.air_density,
-            &frozen,
-            model,
-        ))
+        Ok((frozen, model))
     }
 }
 

@@ -1,14 +1,18 @@
-//! The lifting-line blocks by name (group `lifting_line` of the generator's
-//! `integrands`), with each block's segment-constant coefficient restated in
-//! closed form so that its exact derivative with respect to a section input
-//! (ρ, b, a) can weight the generated kernel: a block's contribution from a
-//! segment is coefficient × kernel, and the kernel (the moments of the shape
-//! functions with U(x) = u₀ + u₁x) does not depend on ρ, b or a. The test
-//! `coefficients_are_the_generated_weights` holds the restated coefficients
-//! to the generated blocks.
+//! The section blocks by name — the lifting-line group (`lifting_line` of
+//! the generator's `integrands`) and the dynamic-inflow group
+//! (`dynamic_inflow`) — with each block's segment-constant coefficient
+//! restated in closed form so that its exact derivative with respect to a
+//! section input (ρ, b, a) can weight the generated kernel: a block's
+//! contribution from a segment is coefficient × kernel, and the kernel (the
+//! moments of the shape functions with U(x) = u₀ + u₁x, and of the inflow
+//! shapes φ(r̄(x))) does not depend on ρ, b or a. The tests
+//! `coefficients_are_the_generated_weights` and
+//! `inflow_coefficients_are_the_generated_weights` hold the restated
+//! coefficients to the generated blocks.
 
 use crate::basis::{Basis, BlockFn, Integrator};
 use faer::Mat;
+use kernels::dynamic_inflow as inflow_blocks;
 use kernels::lifting_line::{self as blocks, Inputs};
 use kernels::{Layout, Sink};
 use std::f64::consts::PI;
@@ -232,12 +236,6 @@ pub(crate) fn derivative<'i>(
     wrt: SectionInput,
 ) -> impl Fn(Block, usize, &[Inputs], &mut Mat<f64>, (usize, usize)) + 'i {
     move |block, lag_terms, inputs, out, at| {
-        let layout = Layout {
-            nw: basis.nw,
-            nt: basis.nt,
-            ng: lag_terms,
-            length: integrator.span.length(),
-        };
         for s in segments.clone() {
             let p = &inputs[s];
             let slope = block.coefficient(p, wrt).d;
@@ -246,18 +244,155 @@ pub(crate) fn derivative<'i>(
             }
             let reference = reference(p);
             let factor = slope / block.coefficient(&reference, wrt).v;
-            let mut sink = Scaled {
-                mat: out,
-                at,
-                factor,
+            let segment = Segment {
+                integrator,
+                basis,
+                lag_terms,
+                index: s,
             };
-            (block.kernel())(
-                basis.set(),
-                &layout,
-                &integrator.moments()[s..=s],
-                std::slice::from_ref(&reference),
-                &mut sink,
-            );
+            segment.add(block.kernel(), &reference, factor, out, at);
+        }
+    }
+}
+
+/// One segment's generated block, scaled.
+struct Segment<'i> {
+    integrator: &'i Integrator<'i>,
+    basis: &'i Basis,
+    lag_terms: usize,
+    index: usize,
+}
+
+impl Segment<'_> {
+    /// factor × the block of this segment alone at `inputs`, into `out` at `at`.
+    fn add<I>(
+        &self,
+        kernel: BlockFn<I>,
+        inputs: &I,
+        factor: f64,
+        out: &mut Mat<f64>,
+        at: (usize, usize),
+    ) {
+        if factor == 0.0 {
+            return;
+        }
+        let layout = Layout {
+            nw: self.basis.nw,
+            nt: self.basis.nt,
+            ng: self.lag_terms,
+            length: self.integrator.span.length(),
+        };
+        let mut sink = Scaled {
+            mat: out,
+            at,
+            factor,
+        };
+        let s = self.index;
+        kernel(
+            self.basis.set(),
+            &layout,
+            &self.integrator.moments()[s..=s],
+            std::slice::from_ref(inputs),
+            &mut sink,
+        );
+    }
+}
+
+/// Every block of the dynamic-inflow group (`aero::dynamic_inflow`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum InflowBlock {
+    StateLiftW,
+    StateLiftT,
+    ForcingVelocityW,
+    ForcingVelocityT,
+    ForcingDisplacementT,
+    ForcingInflow,
+}
+
+impl InflowBlock {
+    /// The generated block function.
+    pub(crate) fn kernel<'a>(self) -> BlockFn<inflow_blocks::Inputs<'a>> {
+        use InflowBlock::*;
+        let kernel: BlockFn<inflow_blocks::Inputs<'a>> = match self {
+            StateLiftW => inflow_blocks::state_lift_w as BlockFn<_>,
+            StateLiftT => inflow_blocks::state_lift_t as BlockFn<_>,
+            ForcingVelocityW => inflow_blocks::forcing_velocity_w as BlockFn<_>,
+            ForcingVelocityT => inflow_blocks::forcing_velocity_t as BlockFn<_>,
+            ForcingDisplacementT => inflow_blocks::forcing_displacement_t as BlockFn<_>,
+            ForcingInflow => inflow_blocks::forcing_inflow as BlockFn<_>,
+        };
+        kernel
+    }
+
+    /// The block's coefficient of a segment (the factor of U(x)ᵖ, the shape
+    /// functions and φ: the weights of eqs. 3-96..3-125 and 4-89..4-118 as
+    /// the generator writes them), with its derivative along `seed`. The
+    /// forcing weight f = fₙtₙ/(ρV_ref²R²) carries 1/ρ, so the inflow rows
+    /// (f × 2πρ…) do not depend on ρ; only the structure ← inflow columns do.
+    fn coefficient(self, p: &inflow_blocks::Inputs, seed: SectionInput) -> Dual {
+        use InflowBlock::*;
+        let var = |x: f64, s: SectionInput| Dual {
+            v: x,
+            d: if s == seed { 1.0 } else { 0.0 },
+        };
+        let rho = var(p.rho, SectionInput::Density);
+        let b = var(p.b, SectionInput::HalfChord);
+        let a = var(p.a, SectionInput::ElasticAxis);
+        let half = Dual::constant(0.5);
+        let (vref, t) = (Dual::constant(p.vref), Dual::constant(p.t));
+        // f ρ: independent of ρ.
+        let f_rho = Dual::constant(p.f * p.rho);
+        let two_pi = 2.0 * PI;
+        match self {
+            StateLiftW => -(two_pi * rho * vref * t * b),
+            StateLiftT => two_pi * rho * vref * t * b * b * (half + a),
+            ForcingVelocityW | ForcingDisplacementT => -(two_pi * f_rho * b),
+            ForcingVelocityT => -(two_pi * f_rho * b * b * (half - a)),
+            ForcingInflow => two_pi * f_rho * b * vref * t,
+        }
+    }
+}
+
+/// A segment's dynamic-inflow inputs at the reference section of
+/// [`inflow_derivative`]: ρ = 1, b = 1, a = 0.1, V_ref = 1, t = 1, f = 1, its
+/// own U(x) and φ.
+fn inflow_reference<'a>(p: &inflow_blocks::Inputs<'a>) -> inflow_blocks::Inputs<'a> {
+    inflow_blocks::Inputs {
+        rho: 1.0,
+        b: 1.0,
+        a: 0.1,
+        vref: 1.0,
+        t: 1.0,
+        f: 1.0,
+        ..*p
+    }
+}
+
+/// The derivative of the dynamic-inflow blocks with respect to the input
+/// `wrt` of the segments `segments`, as [`derivative`] does it for the
+/// lifting line. For the assembly of `dynamic_inflow::state_space_with`.
+pub(crate) fn inflow_derivative<'i>(
+    integrator: &'i Integrator<'i>,
+    basis: &'i Basis,
+    segments: std::ops::Range<usize>,
+    wrt: SectionInput,
+) -> impl Fn(InflowBlock, &[inflow_blocks::Inputs], &mut Mat<f64>, (usize, usize)) + 'i {
+    move |block, inputs, out, at| {
+        for s in segments.clone() {
+            let p = &inputs[s];
+            let slope = block.coefficient(p, wrt).d;
+            if slope == 0.0 {
+                continue;
+            }
+            let reference = inflow_reference(p);
+            let factor = slope / block.coefficient(&reference, wrt).v;
+            let segment = Segment {
+                integrator,
+                basis,
+                lag_terms: 0,
+                index: s,
+            };
+            segment.add(block.kernel(), &reference, factor, out, at);
         }
     }
 }
@@ -342,6 +477,70 @@ mod tests {
                     &[reference],
                     &mut sink,
                 );
+                let big = (0..n)
+                    .flat_map(|j| (0..n).map(move |i| (i, j)))
+                    .map(|(i, j)| direct[(i, j)].abs())
+                    .fold(0.0, f64::max);
+                assert!(big > 0.0, "{block:?}");
+                for j in 0..n {
+                    for i in 0..n {
+                        let d = (direct[(i, j)] - scaled[(i, j)]).abs() / big;
+                        assert!(d < 1e-13, "{block:?} ({i}, {j}): {d:.2e}");
+                    }
+                }
+            }
+        }
+    }
+
+    /// The same for the dynamic-inflow blocks: coefficient(p) × (block at
+    /// the reference inputs / coefficient there) is the generated block at
+    /// p, with inflow shapes φ of the row and the column state.
+    #[test]
+    fn inflow_coefficients_are_the_generated_weights() {
+        const ALL: [InflowBlock; 6] = [
+            InflowBlock::StateLiftW,
+            InflowBlock::StateLiftT,
+            InflowBlock::ForcingVelocityW,
+            InflowBlock::ForcingVelocityT,
+            InflowBlock::ForcingDisplacementT,
+            InflowBlock::ForcingInflow,
+        ];
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../cases/goland.toml");
+        let c = case::load(&path, &[]).unwrap();
+        let integrator = Integrator::new(&c.span);
+        let basis = Basis::for_case(&c);
+        let n = basis.size();
+        let (phi, phi_col) = ([0.2, 0.7, -0.3], [1.0, 0.5]);
+        for (rho, b, a, vref, t, f) in [
+            (1.02, 0.9144, -0.34, 150.0, 1.0, 3.1e-7),
+            (0.4, 0.3, 0.27, 220.0, -0.5, -2.0e-6),
+        ] {
+            let p = inflow_blocks::Inputs {
+                rho,
+                b,
+                a,
+                u0: 37.0,
+                u1: 11.0,
+                vref,
+                t,
+                f,
+                phi: &phi,
+                phi_col: &phi_col,
+            };
+            for block in ALL {
+                let mut direct = Mat::<f64>::zeros(n, n);
+                integrator.block(&basis, 0, block.kernel(), &[p], &mut direct, (0, 0));
+                let mut scaled = Mat::<f64>::zeros(n, n);
+                let reference = inflow_reference(&p);
+                let factor = block.coefficient(&p, SectionInput::Density).v
+                    / block.coefficient(&reference, SectionInput::Density).v;
+                let segment = Segment {
+                    integrator: &integrator,
+                    basis: &basis,
+                    lag_terms: 0,
+                    index: 0,
+                };
+                segment.add(block.kernel(), &reference, factor, &mut scaled, (0, 0));
                 let big = (0..n)
                     .flat_map(|j| (0..n).map(move |i| (i, j)))
                     .map(|(i, j)| direct[(i, j)].abs())

@@ -117,10 +117,10 @@ impl Differentiator<'_, '_> {
     ) -> Result<Vec<f64>, AnalysisError> {
         let model = self.model(p.speed)?;
         let v = self.vectors(&model, &p.x, &p.y)?;
-        Ok(parameters
+        parameters
             .iter()
-            .map(|q| -v.form(&self.model_derivative(p.speed, *q)) / p.along)
-            .collect())
+            .map(|q| Ok(-v.form(&self.model_derivative(p.speed, *q)?) / p.along))
+            .collect()
     }
 }
 

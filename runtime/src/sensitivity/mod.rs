@@ -19,12 +19,14 @@
 mod divergence;
 mod eigenvalue;
 mod hump;
+mod inflow;
 pub mod parameter;
 mod pk_method;
 mod scalar;
 
 pub use parameter::{Parameter, Property};
 
+use crate::aero::dynamic_inflow::{InflowKind, InflowTheory};
 use crate::aero::finite_state::{SectionStates, DEGREES};
 use crate::aero::section_blocks::{self, SectionInput};
 use crate::aero::{peters_2d, wagner, StateSpace, Theory};
@@ -39,6 +41,7 @@ use crate::solver::{FlutterPoint, Plant};
 use crate::structure::Structure;
 use eigenvalue::PencilRoot;
 use faer::{c64, Mat};
+use inflow::Direction;
 use pk_method::PkDifferentiator;
 
 /// dU_F/dθ: one number where the flutter point is a smooth function of θ,
@@ -224,17 +227,26 @@ pub fn analyse(case: &Case) -> Result<SensitivityAnalysis, Error> {
 enum Support {
     /// The p method on finite-state section states.
     StateSpace(SectionStates),
+    /// The p method on a dynamic-inflow model, with its steady inflow ratio λ.
+    Inflow(InflowKind, f64),
     /// The p-k method with Theodorsen's strip theory on a wing.
     Harmonic,
 }
 
 /// What the sensitivities support: the finite-state theories (p method) on
 /// the full model, over any sweep variable (the blocks' derivatives along
-/// the speed field, [`scalar`]), and theodorsen-pk and theodorsen-k on a
-/// wing; no structural damping. Bad input otherwise.
+/// the speed field, [`scalar`]); the dynamic-inflow theories (p method) on a
+/// wing and on a rotor in hover ([`inflow`]); theodorsen-pk and theodorsen-k
+/// on a wing; no structural damping. Bad input otherwise.
 fn supported(case: &Case, settings: &FlutterSettings) -> Result<Support, InputError> {
     let refuse = |key: &str, why: String| InputError::new(&case.file, Some(key), None, why);
     let wing = matches!(case.kind, Kind::Wing);
+    let inflow = |kind, ratio| -> Result<Support, InputError> {
+        if !wing {
+            inflow::without_through_flow(settings, ratio).map_err(|(key, why)| refuse(key, why))?;
+        }
+        Ok(Support::Inflow(kind, ratio))
+    };
     let support = match settings.theory {
         TheorySettings::Wagner { aspect_ratio } => {
             Support::StateSpace(wagner::jones_states(aspect_ratio))
@@ -242,6 +254,13 @@ fn supported(case: &Case, settings: &FlutterSettings) -> Result<Support, InputEr
         TheorySettings::Peters2d { states } => Support::StateSpace(
             peters_2d::section_states(states).map_err(|m| refuse("analysis.states", m))?,
         ),
+        TheorySettings::PittPeters { inflow_ratio } => {
+            inflow(InflowKind::PittPeters, inflow_ratio)?
+        }
+        TheorySettings::PetersHe {
+            states,
+            inflow_ratio,
+        } => inflow(InflowKind::PetersHe(states), inflow_ratio)?,
         // On a wing the k method's flutter point (g = 0) is the p-k method's:
         // both are the zero of the same harmonic flutter determinant.
         TheorySettings::Theodorsen
@@ -253,7 +272,7 @@ fn supported(case: &Case, settings: &FlutterSettings) -> Result<Support, InputEr
             return Err(refuse(
                 "analysis.method",
                 format!(
-                    "sensitivities are implemented for wagner-p, peters-2d-p and (on a wing) theodorsen-pk and theodorsen-k, not yet for {}{}",
+                    "sensitivities are implemented for wagner-p, peters-2d-p, pitt-peters-p, peters-he-p and (on a wing) theodorsen-pk and theodorsen-k, not yet for {}{}",
                     settings.method.name(),
                     if wing { "" } else { " on a rotor" }
                 ),
@@ -296,8 +315,14 @@ enum Linearisation<'p, 'a> {
 
 impl<'p, 'a> Linearisation<'p, 'a> {
     fn new(problem: &'p FlutterProblem<'a>, support: &'p Support) -> Self {
+        let p = |aero| Linearisation::P(Differentiator { problem, aero });
         match support {
-            Support::StateSpace(states) => Linearisation::P(Differentiator { problem, states }),
+            Support::StateSpace(states) => p(Aero::Sections(states)),
+            Support::Inflow(kind, ratio) => p(Aero::Inflow(InflowTheory::new(
+                problem.model,
+                *kind,
+                *ratio,
+            ))),
             Support::Harmonic => Linearisation::Pk(PkDifferentiator { problem }),
         }
     }
@@ -314,7 +339,7 @@ impl<'p, 'a> Linearisation<'p, 'a> {
                 Refined {
                     speed: p.speed,
                     frequency: p.root.value.im,
-                    slopes: d.slopes(&p, parameters),
+                    slopes: d.slopes(&p, parameters)?,
                 }
             }
             Linearisation::Pk(d) => {
@@ -360,10 +385,28 @@ struct Point {
     along: c64,
 }
 
+/// ∂/∂Ω and ∂/∂U∞ of a dynamic-inflow model.
+const ROTOR_SPEED: Direction = Direction {
+    rotor_speed: 1.0,
+    forward_speed: 0.0,
+};
+const FORWARD_SPEED: Direction = Direction {
+    rotor_speed: 0.0,
+    forward_speed: 1.0,
+};
+
+/// The state-space theory a [`Differentiator`] differentiates.
+enum Aero<'p, 'a> {
+    /// Finite-state section states along the span (Wagner, Peters 2-D).
+    Sections(&'p SectionStates),
+    /// A lifting line with a dynamic-inflow model (Pitt–Peters, Peters–He).
+    Inflow(InflowTheory<'a>),
+}
+
 /// Differentiates the p method's model of one problem.
 struct Differentiator<'p, 'a> {
     problem: &'p FlutterProblem<'a>,
-    states: &'p SectionStates,
+    aero: Aero<'p, 'a>,
 }
 
 impl Differentiator<'_, '_> {
@@ -413,15 +456,19 @@ impl Differentiator<'_, '_> {
     }
 
     /// (dU_F/dθ, dω_F/dθ) of every parameter at a refined point.
-    fn slopes(&self, point: &Point, parameters: &[Parameter]) -> Vec<(f64, f64)> {
+    fn slopes(
+        &self,
+        point: &Point,
+        parameters: &[Parameter],
+    ) -> Result<Vec<(f64, f64)>, AnalysisError> {
         parameters
             .iter()
             .map(|p| {
                 let d = point
                     .root
-                    .derivative(&self.model_derivative(point.speed, *p));
+                    .derivative(&self.model_derivative(point.speed, *p)?);
                 let du = -d.re / point.along.re;
-                (du, d.im + point.along.im * du)
+                Ok((du, d.im + point.along.im * du))
             })
             .collect()
     }
@@ -437,52 +484,92 @@ impl Differentiator<'_, '_> {
     /// centrifugal ∂K/∂Ω.
     fn along_sweep(&self, speed: f64) -> Result<StateSpace, AnalysisError> {
         let rotor = self.problem.settings.sweep.variable == SweepVariable::RotorSpeed;
+        let states = match &self.aero {
+            Aero::Inflow(theory) => {
+                let direction = if rotor { ROTOR_SPEED } else { FORWARD_SPEED };
+                return self.inflow_along(theory, speed, direction);
+            }
+            Aero::Sections(states) => states,
+        };
         Ok(if rotor {
-            self.along_rotor_speed(speed)
+            self.along_rotor_speed(states, speed)
         } else {
-            self.along_field(self.field(speed), SpeedField { u0: 1.0, u1: 0.0 })
+            self.along_field(states, self.field(speed), SpeedField { u0: 1.0, u1: 0.0 })
         })
     }
 
-    /// ∂(model)/∂Ω: the speed field (r_root, L) and the centrifugal ∂K/∂Ω.
-    fn along_rotor_speed(&self, speed: f64) -> StateSpace {
+    /// ∂(model)/∂Ω of section states: the speed field (r_root, L) and the
+    /// centrifugal ∂K/∂Ω.
+    fn along_rotor_speed(&self, states: &SectionStates, speed: f64) -> StateSpace {
         let model = self.problem.model;
         let span = &model.case.span;
         let delta = SpeedField {
             u0: span.root,
             u1: span.length(),
         };
-        let mut d = self.along_field(self.field(speed), delta);
-        let omega = self.at(speed).rotor_speed;
-        let dk = Structure::rotor_speed_derivative(&model.integrator, model.basis, omega);
-        d.k = &d.k + &dk;
+        let mut d = self.along_field(states, self.field(speed), delta);
+        self.add_centrifugal(&mut d, speed);
         d
     }
 
+    /// Adds the centrifugal ∂K/∂Ω at the sweep parameter to `d`.
+    fn add_centrifugal(&self, d: &mut StateSpace, speed: f64) {
+        let model = self.problem.model;
+        let omega = self.at(speed).rotor_speed;
+        let dk = Structure::rotor_speed_derivative(&model.integrator, model.basis, omega);
+        d.k = &d.k + &dk;
+    }
+
+    /// The aerodynamic blocks' derivative with respect to the section input
+    /// `wrt` of the segments `range`, times `factor`.
+    fn section_derivative(
+        &self,
+        speed: f64,
+        range: std::ops::Range<usize>,
+        wrt: SectionInput,
+        factor: f64,
+    ) -> Result<StateSpace, AnalysisError> {
+        let model = self.problem.model;
+        let d = match &self.aero {
+            Aero::Sections(states) => {
+                let add = section_blocks::derivative(&model.integrator, &model.basis, range, wrt);
+                self.aero_on(self.field(speed), &add, states)
+            }
+            Aero::Inflow(theory) => self.inflow_section_derivative(theory, speed, range, wrt)?,
+        };
+        Ok(if factor != 1.0 {
+            d.scaled(&DEGREES, |_| factor)
+        } else {
+            d
+        })
+    }
+
     /// ∂(model)/∂θ at a sweep parameter.
-    fn model_derivative(&self, speed: f64, parameter: Parameter) -> StateSpace {
+    fn model_derivative(
+        &self,
+        speed: f64,
+        parameter: Parameter,
+    ) -> Result<StateSpace, AnalysisError> {
         let model = self.problem.model;
         let segments = model.case.span.segments.len();
-        let aero = |range: std::ops::Range<usize>, wrt: SectionInput, factor: f64| {
-            let add = section_blocks::derivative(&model.integrator, &model.basis, range, wrt);
-            let d = self.aero_on(self.field(speed), &add, self.states);
-            if factor != 1.0 {
-                d.scaled(&DEGREES, |_| factor)
-            } else {
-                d
-            }
-        };
-        match parameter {
-            Parameter::AirDensity => aero(0..segments, SectionInput::Density, 1.0),
-            Parameter::ForwardSpeed => {
-                self.along_field(self.field(speed), SpeedField { u0: 1.0, u1: 0.0 })
-            }
-            Parameter::RotorSpeed => self.along_rotor_speed(speed),
+        let aero = |range, wrt, factor| self.section_derivative(speed, range, wrt, factor);
+        Ok(match parameter {
+            Parameter::AirDensity => aero(0..segments, SectionInput::Density, 1.0)?,
+            Parameter::ForwardSpeed => match &self.aero {
+                Aero::Inflow(theory) => self.inflow_along(theory, speed, FORWARD_SPEED)?,
+                Aero::Sections(states) => {
+                    self.along_field(states, self.field(speed), SpeedField { u0: 1.0, u1: 0.0 })
+                }
+            },
+            Parameter::RotorSpeed => match &self.aero {
+                Aero::Sections(states) => self.along_rotor_speed(states, speed),
+                Aero::Inflow(theory) => self.inflow_along(theory, speed, ROTOR_SPEED)?,
+            },
             // dC_Lα/dAR × ∂/∂C_Lα.
             Parameter::AspectRatio => {
                 let a = model.case.analysis.aspect_ratio.unwrap_or(f64::NAN);
                 let f = scalar::lift_slope_derivative(a);
-                aero(0..segments, SectionInput::LiftSlope, f)
+                aero(0..segments, SectionInput::LiftSlope, f)?
             }
             Parameter::Section { segment, property } => match property.structural() {
                 Some(p) => {
@@ -493,18 +580,18 @@ impl Differentiator<'_, '_> {
                         segment,
                         p,
                     );
-                    let mut d = aero(0..0, SectionInput::Density, 1.0);
+                    let mut d = aero(0..0, SectionInput::Density, 1.0)?;
                     d.m = s.mass;
                     d.k = s.stiffness;
                     d
                 }
                 // b = c/2.
                 None if property == Property::Chord => {
-                    aero(segment..segment + 1, SectionInput::HalfChord, 0.5)
+                    aero(segment..segment + 1, SectionInput::HalfChord, 0.5)?
                 }
-                None => aero(segment..segment + 1, SectionInput::ElasticAxis, 1.0),
+                None => aero(segment..segment + 1, SectionInput::ElasticAxis, 1.0)?,
             },
-        }
+        })
     }
 }
 

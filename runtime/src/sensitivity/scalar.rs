@@ -16,6 +16,7 @@
 
 use super::Differentiator;
 use crate::aero::finite_state::{self, SectionStates, DEGREES};
+use crate::aero::state_space::Homogeneity;
 use crate::aero::{section_blocks, StateSpace};
 use crate::operating::SpeedField;
 use crate::structure::Structure;
@@ -49,7 +50,12 @@ impl Differentiator<'_, '_> {
 
     /// ∂(aerodynamic blocks)/∂u along `delta` (per unit of it) on the speed
     /// field `field`, by the polar forms above.
-    pub(super) fn along_field(&self, field: SpeedField, delta: SpeedField) -> StateSpace {
+    pub(super) fn along_field(
+        &self,
+        states: &SectionStates,
+        field: SpeedField,
+        delta: SpeedField,
+    ) -> StateSpace {
         let model = self.problem.model;
         let add =
             |block: section_blocks::Block, lag: usize, inputs: &[_], out: &mut Mat<f64>, at| {
@@ -57,47 +63,63 @@ impl Differentiator<'_, '_> {
                     .integrator
                     .block(&model.basis, lag, block.kernel(), inputs, out, at);
             };
-        let size = field.u0.abs().max(field.u1.abs());
-        let length = delta.u0.abs().max(delta.u1.abs());
-        let s = if size > 0.0 && length > 0.0 {
-            size / length
-        } else {
-            1.0
-        };
-        let d = SpeedField {
-            u0: s * delta.u0,
-            u1: s * delta.u1,
-        };
-        let sum = SpeedField {
-            u0: field.u0 + d.u0,
-            u1: field.u1 + d.u1,
-        };
-        let at = |f| self.aero_on(f, &add, self.states);
-        let (b_sum, b_u, b_d) = (at(sum), at(field), at(d));
-        // Per degree: the coefficient of B(u + δ), B(u), B(δ), over s.
-        combine(
-            &[
-                (&b_sum, |p| if p == 2 { 1.0 } else { 0.0 }),
-                (&b_u, |p| if p == 2 { -1.0 } else { 0.0 }),
-                (&b_d, |p| match p {
-                    1 => 1.0,
-                    2 => -1.0,
-                    _ => 0.0,
-                }),
-            ],
-            1.0 / s,
-        )
+        let at = |f| Ok::<_, std::convert::Infallible>(self.aero_on(f, &add, states));
+        match polar(field, delta, &DEGREES, at) {
+            Ok(d) => d,
+            Err(never) => match never {},
+        }
     }
+}
+
+/// ∂B/∂u along `delta` (per unit of it) of blocks B that are homogeneous
+/// polynomials of the given degrees (≤ 2) in the speed field, with `at` the
+/// blocks on a field, by the polar forms of the module docs.
+pub(super) fn polar<E>(
+    field: SpeedField,
+    delta: SpeedField,
+    degrees: &Homogeneity,
+    at: impl Fn(SpeedField) -> Result<StateSpace, E>,
+) -> Result<StateSpace, E> {
+    let size = field.u0.abs().max(field.u1.abs());
+    let length = delta.u0.abs().max(delta.u1.abs());
+    let s = if size > 0.0 && length > 0.0 {
+        size / length
+    } else {
+        1.0
+    };
+    let d = SpeedField {
+        u0: s * delta.u0,
+        u1: s * delta.u1,
+    };
+    let sum = SpeedField {
+        u0: field.u0 + d.u0,
+        u1: field.u1 + d.u1,
+    };
+    let (b_sum, b_u, b_d) = (at(sum)?, at(field)?, at(d)?);
+    // Per degree: the coefficient of B(u + δ), B(u), B(δ), over s.
+    Ok(combine(
+        degrees,
+        &[
+            (&b_sum, |p| if p == 2 { 1.0 } else { 0.0 }),
+            (&b_u, |p| if p == 2 { -1.0 } else { 0.0 }),
+            (&b_d, |p| match p {
+                1 => 1.0,
+                2 => -1.0,
+                _ => 0.0,
+            }),
+        ],
+        1.0 / s,
+    ))
 }
 
 /// The weight of a block of degree p in a combination of models.
 type Weight = fn(i32) -> f64;
 
 /// Σ c_i(p) · model_i over every block (p its degree), times `scale`.
-fn combine(terms: &[(&StateSpace, Weight)], scale: f64) -> StateSpace {
-    let mut out = terms[0].0.scaled(&DEGREES, |p| scale * terms[0].1(p));
+fn combine(degrees: &Homogeneity, terms: &[(&StateSpace, Weight)], scale: f64) -> StateSpace {
+    let mut out = terms[0].0.scaled(degrees, |p| scale * terms[0].1(p));
     for (model, c) in &terms[1..] {
-        let t = model.scaled(&DEGREES, |p| scale * c(p));
+        let t = model.scaled(degrees, |p| scale * c(p));
         out.m = &out.m + &t.m;
         out.c = &out.c + &t.c;
         out.k = &out.k + &t.k;

@@ -1,0 +1,240 @@
+//! The derivatives of the dynamic-inflow models (Pitt–Peters, Peters–He;
+//! `aero::dynamic_inflow`) for the p method's sensitivities.
+//!
+//! The model's blocks (eqs. 3-84..3-125 and 3-133..3-168 on a wing,
+//! 4-77..4-118 and 4-125..4-156 on a blade) are the lifting line's
+//! quasi-steady loads, the six inflow blocks (structure ← inflow D, inflow
+//! ← lift C_z, K_z, G_z) and the inflow model's own matrices: the apparent
+//! mass M_in (eqs. 2-27, 2-46) in E_z = (R/V_ref) M_in and D_in = V L⁻¹
+//! (eqs. 2-26, 2-28, 2-29; Peters–He L̃⁻¹V̂, eqs. 2-42..2-45, 2-49..2-52) in G_z.
+//! M_in and L depend on the flow (μ, λ, the skew X) and on nothing of the
+//! section, so a section property (b, a, and the structural ones) or ρ moves
+//! the blocks alone: their exact derivatives weight the generated kernels
+//! (`aero::section_blocks`), assembled by `dynamic_inflow::state_space_with`
+//! with the inflow model's own matrices zero.
+//!
+//! Along the speeds — a wing's U, a rotor's Ω and U∞ — the blocks are
+//! polynomials of degree ≤ 2 in U(x) = u₀ + u₁x (u₀ = Ωr_root + U∞, u₁ = ΩL;
+//! the polar forms of `scalar::polar` at a fixed V_ref, [`SPEED_DEGREES`])
+//! times a power q of V_ref ([`REFERENCE_DEGREES`]; V_ref = U on a wing, ΩR
+//! on a rotor): ∂B/∂V_ref = (q/V_ref) B. E_z = (R/V_ref) M_in moves with
+//! V_ref alone. D_in moves with the flow: the fixed wing's is the same at
+//! every U (μ = 1, λ = 0, section 3.4); a blade's edgewise ratio
+//! e = 1 + U∞/(ΩR) ([`dynamic_inflow::blade_flow`]) changes with Ω and U∞,
+//! and with no steady through-flow (λ = 0) the skew is X = 1 at every e and
+//! V_T = V = e (eqs. 2-31, 2-32), so L is fixed and ∂D_in/∂e = D_in/e
+//! (D_in = V L⁻¹, eqs. 2-26, 2-29; Peters–He L̃⁻¹V̂, eq. 2-42). With λ ≠ 0 the
+//! skew moves too; that derivative is not implemented (refused).
+
+use super::scalar::polar;
+use super::Differentiator;
+use crate::aero::dynamic_inflow::{self, Assembly, Frozen, InflowTheory};
+use crate::aero::section_blocks::{self, Block, InflowBlock, SectionInput};
+use crate::aero::state_space::Homogeneity;
+use crate::aero::StateSpace;
+use crate::case::FlutterSettings;
+use crate::error::AnalysisError;
+use crate::operating::SpeedField;
+use crate::structure::Structure;
+use faer::Mat;
+use kernels::dynamic_inflow::Inputs;
+
+/// The degrees of the blocks in U(x) alone, at a fixed V_ref and without the
+/// inflow model's own matrices: the apparent mass as U⁰, the damping, the
+/// inflow's lift (U V_ref), the forcing by the velocities (U/V_ref²) and by
+/// the inflow (U V_ref/V_ref²) as U, the stiffness and the forcing by the
+/// displacements (U²/V_ref²) as U².
+const SPEED_DEGREES: Homogeneity = Homogeneity {
+    m: 0,
+    c: 1,
+    k: 2,
+    d: 1,
+    mz: 0,
+    cz: 1,
+    kz: 2,
+    ez: 0,
+    gz: 1,
+};
+
+/// The degrees of the same blocks in V_ref (the forcing weight
+/// f = fₙtₙ/(ρV_ref²R²) carries V_ref⁻²).
+const REFERENCE_DEGREES: Homogeneity = Homogeneity {
+    m: 0,
+    c: 0,
+    k: 0,
+    d: 1,
+    mz: 0,
+    cz: -2,
+    kz: -2,
+    ez: 0,
+    gz: -1,
+};
+
+/// A direction in the speeds: dΩ (rad/s) and dU∞ (m/s) per unit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct Direction {
+    pub rotor_speed: f64,
+    pub forward_speed: f64,
+}
+
+/// Rotors are supported without steady through-flow (λ = 0, where the wake
+/// skew is fixed: module docs). The key and the reason otherwise.
+pub(super) fn without_through_flow(
+    settings: &FlutterSettings,
+    inflow_ratio: f64,
+) -> Result<(), (&'static str, String)> {
+    if inflow_ratio != 0.0 {
+        return Err((
+            "analysis.inflow_ratio",
+            format!("sensitivities of {} on a rotor are implemented without steady through-flow (inflow_ratio = 0), where the wake skew does not change with the speeds; set it to 0", settings.method.name()),
+        ));
+    }
+    Ok(())
+}
+
+impl Differentiator<'_, '_> {
+    /// The aerodynamic blocks alone (an empty structure) at a frozen blade,
+    /// added by `add`, with the inflow model's own matrices M_in and D_in
+    /// where `own`, zero otherwise.
+    fn inflow_blocks(
+        &self,
+        theory: &InflowTheory,
+        speed: f64,
+        add: &Assembly,
+        own: bool,
+        frozen: impl Fn(Frozen) -> Frozen,
+    ) -> Result<StateSpace, AnalysisError> {
+        let model = self.problem.model;
+        let n = model.basis.size();
+        let empty = Structure {
+            basis: model.basis,
+            mass: Mat::zeros(n, n),
+            stiffness: Mat::zeros(n, n),
+        };
+        let (at, mut inflow) = theory.frozen(&self.at(speed))?;
+        if !own {
+            let nz = inflow.len();
+            inflow.mass = Mat::zeros(nz, nz);
+            inflow.damping = Mat::zeros(nz, nz);
+        }
+        Ok(dynamic_inflow::state_space_with(
+            add,
+            &empty,
+            &model.integrator,
+            model.case.air_density,
+            &frozen(at),
+            &inflow,
+        ))
+    }
+
+    /// The generated blocks, as `dynamic_inflow::state_space` adds them.
+    fn generated<R>(&self, with: impl FnOnce(&Assembly) -> R) -> R {
+        let model = self.problem.model;
+        let (integrator, basis) = (&model.integrator, &model.basis);
+        let lifting_line = |block: Block, lag, inputs: &[_], out: &mut Mat<f64>, at| {
+            integrator.block(basis, lag, block.kernel(), inputs, out, at);
+        };
+        let inflow = |block: InflowBlock, inputs: &[Inputs], out: &mut Mat<f64>, at| {
+            integrator.block(basis, 0, block.kernel(), inputs, out, at);
+        };
+        with(&Assembly {
+            lifting_line: &lifting_line,
+            inflow: &inflow,
+        })
+    }
+
+    /// ∂(model)/∂(section input `wrt` of the segments `range`): the blocks'
+    /// coefficient derivatives on the kernels; M_in and D_in do not move.
+    pub(super) fn inflow_section_derivative(
+        &self,
+        theory: &InflowTheory,
+        speed: f64,
+        range: std::ops::Range<usize>,
+        wrt: SectionInput,
+    ) -> Result<StateSpace, AnalysisError> {
+        let model = self.problem.model;
+        let (integrator, basis) = (&model.integrator, &model.basis);
+        let lifting_line = section_blocks::derivative(integrator, basis, range.clone(), wrt);
+        let inflow = section_blocks::inflow_derivative(integrator, basis, range, wrt);
+        let add = Assembly {
+            lifting_line: &lifting_line,
+            inflow: &inflow,
+        };
+        self.inflow_blocks(theory, speed, &add, false, |f| f)
+    }
+
+    /// ∂(model)/∂(Ω, U∞) along `direction` (per unit of it), by the module
+    /// docs' terms: U(x) at fixed V_ref, V_ref, E_z and D_in; on a rotor, the
+    /// centrifugal ∂K/∂Ω too.
+    pub(super) fn inflow_along(
+        &self,
+        theory: &InflowTheory,
+        speed: f64,
+        direction: Direction,
+    ) -> Result<StateSpace, AnalysisError> {
+        let at = self.at(speed);
+        let span = &self.problem.model.case.span;
+        let field = self.field(speed);
+        let delta = SpeedField {
+            u0: direction.rotor_speed * span.root + direction.forward_speed,
+            u1: direction.rotor_speed * span.length(),
+        };
+        let (mut d, blocks) = self.generated(|add| {
+            let along_u = polar(field, delta, &SPEED_DEGREES, |u| {
+                self.inflow_blocks(theory, speed, add, false, |f| Frozen { speed: u, ..f })
+            })?;
+            let blocks = self.inflow_blocks(theory, speed, add, false, |f| f)?;
+            Ok::<_, AnalysisError>((along_u, blocks))
+        })?;
+        let (frozen, inflow) = theory.frozen(&at)?;
+        let vref = frozen.reference_speed;
+        let rotor = at.rotor_speed != 0.0;
+        // V_ref = U∞ on a wing, ΩR on a rotor.
+        let d_vref = if rotor {
+            direction.rotor_speed * frozen.radius
+        } else {
+            direction.forward_speed
+        };
+        let along_vref = blocks.scaled(&REFERENCE_DEGREES, |q| f64::from(q) * d_vref / vref);
+        d = sum(&d, &along_vref);
+        // E_z = (R/V_ref) M_in; D_in ∝ e on a blade, fixed on a wing.
+        let edgewise = 1.0 + at.forward_speed / vref;
+        let d_edgewise = if rotor {
+            direction.forward_speed / vref - at.forward_speed * d_vref / (vref * vref)
+        } else {
+            0.0
+        };
+        let nz = inflow.len();
+        let r = frozen.radius;
+        d.ez = Mat::from_fn(nz, nz, |i, j| {
+            -r * d_vref / (vref * vref) * inflow.mass[(i, j)]
+        });
+        d.gz = Mat::from_fn(nz, nz, |i, j| {
+            d.gz[(i, j)] + inflow.damping[(i, j)] * d_edgewise / edgewise
+        });
+        if rotor && direction.rotor_speed != 0.0 {
+            let model = self.problem.model;
+            let dk =
+                Structure::rotor_speed_derivative(&model.integrator, model.basis, at.rotor_speed);
+            d.k = Mat::from_fn(d.k.nrows(), d.k.ncols(), |i, j| {
+                d.k[(i, j)] + direction.rotor_speed * dk[(i, j)]
+            });
+        }
+        Ok(d)
+    }
+}
+
+/// a + b, block by block.
+fn sum(a: &StateSpace, b: &StateSpace) -> StateSpace {
+    StateSpace {
+        m: &a.m + &b.m,
+        c: &a.c + &b.c,
+        k: &a.k + &b.k,
+        d: &a.d + &b.d,
+        mz: &a.mz + &b.mz,
+        cz: &a.cz + &b.cz,
+        kz: &a.kz + &b.kz,
+        ez: &a.ez + &b.ez,
+        gz: &a.gz + &b.gz,
+    }
+}
