@@ -295,6 +295,21 @@ fn nrel_peters_he_p_matches_central_differences_and_scaling() {
     check_segment(&c, &s);
 }
 
+/// peters-he-p (3 states) on the Couch blade in forward flight, swept over
+/// U∞ at Ω0 (Table 5.10): Ω0 is a parameter, moving U(x), V_ref = ΩR and the
+/// blade flow's edgewise ratio 1 + U∞/(ΩR); checked against central
+/// differences and the scaling laws with Ω0.
+#[test]
+fn couch_forward_flight_peters_he_p_matches_central_differences_and_scaling() {
+    let c = shipped(
+        "couch-forward-flight.toml",
+        &["analysis.method=\"peters-he-p\"", "analysis.states=3"],
+    );
+    let s = sensitivity::analyse(&c).expect("the sensitivities");
+    scaling_laws(&s);
+    check_some(&c, &s, &[Parameter::RotorSpeed, Parameter::AirDensity], 2);
+}
+
 #[test]
 fn nrel_wagner_p_matches_central_differences_and_scaling() {
     let s = check_all(&shipped("nrel-5mw.toml", &[]));
@@ -670,6 +685,11 @@ fn random_wings_theodorsen_pk_match_central_differences() {
 }
 
 #[test]
+fn random_blades_pitt_peters_p_match_central_differences() {
+    random_structures(true, "pitt-peters-p", 2);
+}
+
+#[test]
 fn random_blades_match_central_differences() {
     random_structures(true, "wagner-p", 6);
 }
@@ -704,14 +724,29 @@ fn the_command_reports_and_refuses() {
     assert_eq!(rows[0]["parameter"], "segment 1 gj");
     assert!(std::fs::read_to_string(&svg).unwrap().contains("<svg"));
     std::fs::remove_dir_all(&dir).unwrap();
+    let couch = common::case("couch.toml");
     let e = common::exits(
         2,
         &[
             "sensitivity",
-            common::s(&goland),
+            common::s(&couch),
             "--method",
-            "pitt-peters-p",
+            "theodorsen-pk",
         ],
     );
     assert!(e.contains("--method"), "{e}");
+    // The inflow models on a rotor with steady through-flow (the wake skew
+    // would move with the speeds).
+    let e = common::exits(
+        2,
+        &[
+            "sensitivity",
+            common::s(&couch),
+            "--method",
+            "pitt-peters-p",
+            "--set",
+            "analysis.inflow_ratio=0.02",
+        ],
+    );
+    assert!(e.contains("analysis.inflow_ratio"), "{e}");
 }
