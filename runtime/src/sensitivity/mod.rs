@@ -318,11 +318,11 @@ impl<'p, 'a> Linearisation<'p, 'a> {
         let p = |aero| Linearisation::P(Differentiator { problem, aero });
         match support {
             Support::StateSpace(states) => p(Aero::Sections(states)),
-            Support::Inflow(kind, ratio) => p(Aero::Inflow(InflowTheory::new(
+            Support::Inflow(kind, ratio) => p(Aero::Inflow(Box::new(InflowTheory::new(
                 problem.model,
                 *kind,
                 *ratio,
-            ))),
+            )))),
             Support::Harmonic => Linearisation::Pk(PkDifferentiator { problem }),
         }
     }
@@ -400,7 +400,7 @@ enum Aero<'p, 'a> {
     /// Finite-state section states along the span (Wagner, Peters 2-D).
     Sections(&'p SectionStates),
     /// A lifting line with a dynamic-inflow model (Pitt–Peters, Peters–He).
-    Inflow(InflowTheory<'a>),
+    Inflow(Box<InflowTheory<'a>>),
 }
 
 /// Differentiates the p method's model of one problem.
