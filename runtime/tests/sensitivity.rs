@@ -268,14 +268,21 @@ fn check_segment(c: &Case, s: &SensitivityAnalysis) {
     check_some(c, s, &chosen, 0);
 }
 
-/// pitt-peters-p on the Couch blade in hover (V_ref = ΩR, swept over Ω):
-/// the scaling laws over every parameter, and central differences of every
-/// property of the segment that matters most, the air density and the
-/// forward speed U∞ (whose derivative moves the blade flow's edgewise ratio
-/// 1 + μ), of the flutter and the divergence point.
+/// pitt-peters-p on the Couch blade in hover (V_ref = ΩR, swept over Ω)
+/// with a steady through-flow λ = 0.02: the scaling laws over every
+/// parameter, and central differences of every property of the segment that
+/// matters most, the air density and the forward speed U∞ (whose derivative
+/// moves the blade flow's edgewise ratio 1 + μ, and with λ ≠ 0 the wake
+/// skew), of the flutter and the divergence point.
 #[test]
 fn couch_pitt_peters_p_matches_central_differences_and_scaling() {
-    let c = shipped("couch.toml", &["analysis.method=\"pitt-peters-p\""]);
+    let c = shipped(
+        "couch.toml",
+        &[
+            "analysis.method=\"pitt-peters-p\"",
+            "analysis.inflow_ratio=0.02",
+        ],
+    );
     let s = sensitivity::analyse(&c).expect("the sensitivities");
     assert!(s.divergence.is_some());
     scaling_laws(&s);
@@ -296,14 +303,19 @@ fn nrel_peters_he_p_matches_central_differences_and_scaling() {
 }
 
 /// peters-he-p (3 states) on the Couch blade in forward flight, swept over
-/// U∞ at Ω0 (Table 5.10): Ω0 is a parameter, moving U(x), V_ref = ΩR and the
-/// blade flow's edgewise ratio 1 + U∞/(ΩR); checked against central
+/// U∞ at Ω0 (Table 5.10), with a steady through-flow λ = 0.02: Ω0 is a
+/// parameter, moving U(x), V_ref = ΩR and the blade flow's edgewise ratio
+/// 1 + U∞/(ΩR) (and with it the wake skew); checked against central
 /// differences and the scaling laws with Ω0.
 #[test]
 fn couch_forward_flight_peters_he_p_matches_central_differences_and_scaling() {
     let c = shipped(
         "couch-forward-flight.toml",
-        &["analysis.method=\"peters-he-p\"", "analysis.states=3"],
+        &[
+            "analysis.method=\"peters-he-p\"",
+            "analysis.states=3",
+            "analysis.inflow_ratio=0.02",
+        ],
     );
     let s = sensitivity::analyse(&c).expect("the sensitivities");
     scaling_laws(&s);
@@ -735,18 +747,4 @@ fn the_command_reports_and_refuses() {
         ],
     );
     assert!(e.contains("--method"), "{e}");
-    // The inflow models on a rotor with steady through-flow (the wake skew
-    // would move with the speeds).
-    let e = common::exits(
-        2,
-        &[
-            "sensitivity",
-            common::s(&couch),
-            "--method",
-            "pitt-peters-p",
-            "--set",
-            "analysis.inflow_ratio=0.02",
-        ],
-    );
-    assert!(e.contains("analysis.inflow_ratio"), "{e}");
 }

@@ -312,6 +312,22 @@ impl InflowTheory<'_> {
         ))
     }
 
+    /// dD_in/dμ of the inflow damping on a rotating blade, μ the edgewise
+    /// ratio of [`blade_flow`] (at fixed λ).
+    pub(crate) fn damping_slope(&self, at: &Operating) -> Result<Mat<f64>, AnalysisError> {
+        let flow = blade_flow(
+            at.rotor_speed,
+            at.forward_speed,
+            self.model.case.span.tip,
+            self.inflow_ratio,
+        );
+        match self.kind {
+            InflowKind::PittPeters => inflow::pitt_peters_damping_slope(&flow),
+            InflowKind::PetersHe(n) => inflow::peters_he_damping_slope(n, &flow),
+        }
+        .map_err(AnalysisError)
+    }
+
     /// The frozen blade and the inflow model at an operating point.
     pub(crate) fn frozen(&self, at: &Operating) -> Result<(Frozen, InflowModel), AnalysisError> {
         let span = &self.model.case.span;

@@ -20,11 +20,12 @@
 //! on a rotor): ∂B/∂V_ref = (q/V_ref) B. E_z = (R/V_ref) M_in moves with
 //! V_ref alone. D_in moves with the flow: the fixed wing's is the same at
 //! every U (μ = 1, λ = 0, section 3.4); a blade's edgewise ratio
-//! e = 1 + U∞/(ΩR) ([`dynamic_inflow::blade_flow`]) changes with Ω and U∞,
-//! and with no steady through-flow (λ = 0) the skew is X = 1 at every e and
-//! V_T = V = e (eqs. 2-31, 2-32), so L is fixed and ∂D_in/∂e = D_in/e
-//! (D_in = V L⁻¹, eqs. 2-26, 2-29; Peters–He L̃⁻¹V̂, eq. 2-42). With λ ≠ 0 the
-//! skew moves too; that derivative is not implemented (refused).
+//! e = 1 + U∞/(ΩR) ([`dynamic_inflow::blade_flow`]) changes with Ω and U∞
+//! at fixed λ = v/(ΩR), and D_in with it through V, V_T and the skew X
+//! (eqs. 2-31, 2-32; D_in = V L⁻¹(X), eqs. 2-26, 2-28, 2-29; Peters–He
+//! L̃⁻¹(X)V̂, eqs. 2-42..2-45): `inflow::pitt_peters_damping_slope`,
+//! `inflow::peters_he_damping_slope` (with λ = 0, X = 1 at every e and
+//! ∂D_in/∂e = D_in/e).
 
 use super::scalar::polar;
 use super::Differentiator;
@@ -32,7 +33,6 @@ use crate::aero::dynamic_inflow::{self, Assembly, Frozen, InflowTheory};
 use crate::aero::section_blocks::{self, Block, InflowBlock, SectionInput};
 use crate::aero::state_space::Homogeneity;
 use crate::aero::StateSpace;
-use crate::case::FlutterSettings;
 use crate::error::AnalysisError;
 use crate::operating::SpeedField;
 use crate::structure::Structure;
@@ -75,21 +75,6 @@ const REFERENCE_DEGREES: Homogeneity = Homogeneity {
 pub(super) struct Direction {
     pub rotor_speed: f64,
     pub forward_speed: f64,
-}
-
-/// Rotors are supported without steady through-flow (λ = 0, where the wake
-/// skew is fixed: module docs). The key and the reason otherwise.
-pub(super) fn without_through_flow(
-    settings: &FlutterSettings,
-    inflow_ratio: f64,
-) -> Result<(), (&'static str, String)> {
-    if inflow_ratio != 0.0 {
-        return Err((
-            "analysis.inflow_ratio",
-            format!("sensitivities of {} on a rotor are implemented without steady through-flow (inflow_ratio = 0), where the wake skew does not change with the speeds; set it to 0", settings.method.name()),
-        ));
-    }
-    Ok(())
 }
 
 impl Differentiator<'_, '_> {
@@ -197,21 +182,18 @@ impl Differentiator<'_, '_> {
         };
         let along_vref = blocks.scaled(&REFERENCE_DEGREES, |q| f64::from(q) * d_vref / vref);
         d = sum(&d, &along_vref);
-        // E_z = (R/V_ref) M_in; D_in ∝ e on a blade, fixed on a wing.
-        let edgewise = 1.0 + at.forward_speed / vref;
-        let d_edgewise = if rotor {
-            direction.forward_speed / vref - at.forward_speed * d_vref / (vref * vref)
-        } else {
-            0.0
-        };
+        // E_z = (R/V_ref) M_in; D_in moves with a blade's e = 1 + U∞/(ΩR).
         let nz = inflow.len();
         let r = frozen.radius;
         d.ez = Mat::from_fn(nz, nz, |i, j| {
             -r * d_vref / (vref * vref) * inflow.mass[(i, j)]
         });
-        d.gz = Mat::from_fn(nz, nz, |i, j| {
-            d.gz[(i, j)] + inflow.damping[(i, j)] * d_edgewise / edgewise
-        });
+        if rotor {
+            let d_edgewise =
+                direction.forward_speed / vref - at.forward_speed * d_vref / (vref * vref);
+            let slope = theory.damping_slope(&at)?;
+            d.gz = Mat::from_fn(nz, nz, |i, j| d.gz[(i, j)] + slope[(i, j)] * d_edgewise);
+        }
         if rotor && direction.rotor_speed != 0.0 {
             let model = self.problem.model;
             let dk =

@@ -235,18 +235,12 @@ enum Support {
 
 /// What the sensitivities support: the finite-state theories (p method) on
 /// the full model, over any sweep variable (the blocks' derivatives along
-/// the speed field, [`scalar`]); the dynamic-inflow theories (p method) on a
-/// wing and on a rotor in hover ([`inflow`]); theodorsen-pk and theodorsen-k
+/// the speed field, [`scalar`]); the dynamic-inflow theories (p method)
+/// likewise ([`inflow`]); theodorsen-pk and theodorsen-k
 /// on a wing; no structural damping. Bad input otherwise.
 fn supported(case: &Case, settings: &FlutterSettings) -> Result<Support, InputError> {
     let refuse = |key: &str, why: String| InputError::new(&case.file, Some(key), None, why);
     let wing = matches!(case.kind, Kind::Wing);
-    let inflow = |kind, ratio| -> Result<Support, InputError> {
-        if !wing {
-            inflow::without_through_flow(settings, ratio).map_err(|(key, why)| refuse(key, why))?;
-        }
-        Ok(Support::Inflow(kind, ratio))
-    };
     let support = match settings.theory {
         TheorySettings::Wagner { aspect_ratio } => {
             Support::StateSpace(wagner::jones_states(aspect_ratio))
@@ -255,12 +249,12 @@ fn supported(case: &Case, settings: &FlutterSettings) -> Result<Support, InputEr
             peters_2d::section_states(states).map_err(|m| refuse("analysis.states", m))?,
         ),
         TheorySettings::PittPeters { inflow_ratio } => {
-            inflow(InflowKind::PittPeters, inflow_ratio)?
+            Support::Inflow(InflowKind::PittPeters, inflow_ratio)
         }
         TheorySettings::PetersHe {
             states,
             inflow_ratio,
-        } => inflow(InflowKind::PetersHe(states), inflow_ratio)?,
+        } => Support::Inflow(InflowKind::PetersHe(states), inflow_ratio),
         // On a wing the k method's flutter point (g = 0) is the p-k method's:
         // both are the zero of the same harmonic flutter determinant.
         TheorySettings::Theodorsen

@@ -53,7 +53,49 @@ pub struct FlowParameters {
     pub skew_parameter: f64,
 }
 
+/// The derivatives of the flow quantities with respect to the advance ratio
+/// μ at fixed λ and λ_m (and a given χ): for the flutter sensitivities'
+/// derivative of the inflow damping along the speeds.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FlowSlopes {
+    /// dV_T/dμ.
+    pub total: f64,
+    /// dV/dμ.
+    pub mass_flow: f64,
+    /// d(V or V_T)/dμ.
+    pub mean_state: f64,
+    /// dX/dμ.
+    pub skew_parameter: f64,
+}
+
 impl Flow {
+    /// d/dμ of V_T = √(μ² + λ²), V = (μ² + λ(λ + λ_m))/V_T and
+    /// X = μ/(V_T + |λ|) of [`Flow::parameters`] (eqs. 2-31, 2-32, 2-50,
+    /// 2-51); X is fixed where χ is given.
+    pub fn slopes(&self) -> Result<FlowSlopes, String> {
+        let p = self.parameters()?;
+        let mu = self.advance_ratio;
+        let lambda = self.inflow_ratio.abs();
+        let total = mu / p.total;
+        let mass_flow = (2.0 * mu - p.mass_flow * total) / p.total;
+        let skew_parameter = match self.skew_angle {
+            Some(_) => 0.0,
+            None => {
+                let d = p.total + lambda;
+                1.0 / d - mu * total / (d * d)
+            }
+        };
+        Ok(FlowSlopes {
+            total,
+            mass_flow,
+            mean_state: match self.mean_flow_parameter {
+                MeanFlowParameter::Perturbation => mass_flow,
+                MeanFlowParameter::Total => total,
+            },
+            skew_parameter,
+        })
+    }
+
     /// The fixed wing of section 3.4 in its own frame: μ = 1 (the free
     /// stream is the in-plane speed U = V_ref), λ = 0, so V_T = V = 1,
     /// α = 0 (χ = 90°, X = 1).

@@ -95,10 +95,10 @@ mod pitt_peters;
 mod tests;
 
 pub use blades::blade_sum;
-pub use flow::{Flow, FlowParameters, MeanFlowParameter};
+pub use flow::{Flow, FlowParameters, FlowSlopes, MeanFlowParameter};
 pub use model::{InflowModel, InflowState, Trig};
 pub use peters_he::{
-    peters_he, peters_he_harmonics, peters_he_selected, peters_he_totals, PetersHeStates,
-    PETERS_HE_MAX_ORDER,
+    peters_he, peters_he_damping_slope, peters_he_harmonics, peters_he_selected, peters_he_totals,
+    PetersHeStates, PETERS_HE_MAX_ORDER,
 };
-pub use pitt_peters::pitt_peters;
+pub use pitt_peters::{pitt_peters, pitt_peters_damping_slope};

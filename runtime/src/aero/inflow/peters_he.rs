@@ -177,6 +177,110 @@ pub fn peters_he_harmonics(
     })
 }
 
+/// dD/dμ of the Peters–He damping D = L̃⁻¹V̂ of a state selection (eqs.
+/// 2-42..2-45, 2-49..2-52) at fixed λ and λ_m, per family:
+/// −L̃⁻¹ (dL̃/dX) L̃⁻¹ V̂ dX/dμ + L̃⁻¹ dV̂/dμ, with dL̃/dX the multipliers'
+/// derivatives (d X^k/dX = k X^(k−1)) times Γ.
+pub fn peters_he_damping_slope(states: PetersHeStates, flow: &Flow) -> Result<Mat<f64>, String> {
+    let (max_harmonic, max_order) = match states {
+        PetersHeStates::Total(n) => {
+            let order = peters_he_totals()
+                .iter()
+                .position(|&t| t == n)
+                .ok_or_else(|| format!("Peters–He: {n} is not a state total of Table 3.1"))?
+                as u32;
+            (order, order)
+        }
+        PetersHeStates::Harmonics { harmonics, order } => (harmonics, order),
+    };
+    if max_order > PETERS_HE_MAX_ORDER || max_harmonic > max_order {
+        return Err(format!(
+            "Peters–He: no model with {max_harmonic} harmonics and radial power {max_order}"
+        ));
+    }
+    let fp = flow.parameters()?;
+    let slopes = flow.slopes()?;
+    let x = fp.skew_parameter;
+    let tables = tables(max_harmonic, max_order)?;
+    let xp = |k: u32| x.powi(k as i32);
+    let dxp = |k: u32| {
+        if k == 0 {
+            0.0
+        } else {
+            f64::from(k) * x.powi(k as i32 - 1)
+        }
+    };
+    let family = |pairs: &[(u32, u32)],
+                  gamma: &[f64],
+                  cosine: bool,
+                  what: &str|
+     -> Result<Mat<f64>, String> {
+        let sign = |r: u32, m: u32| if cosine { 1.0 } else { -1.0 } * sign_pow(r.min(m));
+        let multiplier = |r: u32, m: u32| {
+            if cosine && r == 0 {
+                xp(m)
+            } else {
+                xp(m.abs_diff(r)) + sign(r, m) * xp(m + r)
+            }
+        };
+        let slope = |r: u32, m: u32| {
+            if cosine && r == 0 {
+                dxp(m)
+            } else {
+                dxp(m.abs_diff(r)) + sign(r, m) * dxp(m + r)
+            }
+        };
+        let l_inv = inverse_checked(&influence(pairs, gamma, multiplier), what)?;
+        let dl = influence(pairs, gamma, slope);
+        let v: Vec<f64> = pairs
+            .iter()
+            .map(|&(r, j)| {
+                if cosine && (r, j) == (0, 1) {
+                    fp.mean_state
+                } else {
+                    fp.mass_flow
+                }
+            })
+            .collect();
+        let dv: Vec<f64> = pairs
+            .iter()
+            .map(|&(r, j)| {
+                if cosine && (r, j) == (0, 1) {
+                    slopes.mean_state
+                } else {
+                    slopes.mass_flow
+                }
+            })
+            .collect();
+        let p = &(&l_inv * &dl) * &l_inv;
+        Ok(Mat::from_fn(pairs.len(), pairs.len(), |i, j| {
+            -p[(i, j)] * v[j] * slopes.skew_parameter + l_inv[(i, j)] * dv[j]
+        }))
+    };
+    let d_cos = family(
+        &tables.cos_pairs,
+        &tables.gamma_cos,
+        true,
+        "the Peters–He cosine influence matrix L̃ᶜ",
+    )?;
+    let d_sin = family(
+        &tables.sin_pairs,
+        &tables.gamma_sin,
+        false,
+        "the Peters–He sine influence matrix L̃ˢ",
+    )?;
+    let (nc, ns) = (d_cos.nrows(), d_sin.nrows());
+    Ok(Mat::from_fn(nc + ns, nc + ns, |i, j| {
+        if i < nc && j < nc {
+            d_cos[(i, j)]
+        } else if i >= nc && j >= nc {
+            d_sin[(i - nc, j - nc)]
+        } else {
+            0.0
+        }
+    }))
+}
+
 /// The flow-independent Peters–He data of one state set: the state pairs,
 /// Γ of both families (row-major), shapes and apparent masses, in state
 /// order (cosine states, then sine states).

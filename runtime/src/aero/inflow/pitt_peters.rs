@@ -31,16 +31,7 @@ use std::f64::consts::PI;
 pub fn pitt_peters(flow: &Flow, blades: u32) -> Result<InflowModel, String> {
     check_blades(blades)?;
     let fp = flow.parameters()?;
-    let x = fp.skew_parameter;
-    // sin α = cos χ = (1 − X²)/(1 + X²), exact at both ends of the range
-    let sin_a = (1.0 - x * x) / (1.0 + x * x);
-    let k = 15.0 * PI / 64.0 * x;
-    let mut l = Mat::<f64>::zeros(3, 3);
-    l[(0, 0)] = 0.5;
-    l[(0, 2)] = -k;
-    l[(1, 1)] = 4.0 / (1.0 + sin_a);
-    l[(2, 0)] = k;
-    l[(2, 2)] = 4.0 * sin_a / (1.0 + sin_a);
+    let l = influence(fp.skew_parameter);
     let l_inv = inverse_checked(&l, "the Pitt–Peters influence matrix L")?;
     let v = [fp.mean_state, fp.mass_flow, fp.mass_flow];
     let damping = Mat::from_fn(3, 3, |i, j| v[i] * l_inv[(i, j)]);
@@ -76,4 +67,47 @@ pub fn pitt_peters(flow: &Flow, blades: u32) -> Result<InflowModel, String> {
         damping,
         forcing,
     })
+}
+
+/// L of eq. 2-28 at the skew X.
+fn influence(x: f64) -> Mat<f64> {
+    // sin α = cos χ = (1 − X²)/(1 + X²), exact at both ends of the range
+    let sin_a = (1.0 - x * x) / (1.0 + x * x);
+    let k = 15.0 * PI / 64.0 * x;
+    let mut l = Mat::<f64>::zeros(3, 3);
+    l[(0, 0)] = 0.5;
+    l[(0, 2)] = -k;
+    l[(1, 1)] = 4.0 / (1.0 + sin_a);
+    l[(2, 0)] = k;
+    l[(2, 2)] = 4.0 * sin_a / (1.0 + sin_a);
+    l
+}
+
+/// dL/dX of eq. 2-28 (d sin α/dX = −4X/(1 + X²)²).
+fn influence_slope(x: f64) -> Mat<f64> {
+    let sin_a = (1.0 - x * x) / (1.0 + x * x);
+    let ds = -4.0 * x / (1.0 + x * x).powi(2);
+    let dk = 15.0 * PI / 64.0;
+    let mut l = Mat::<f64>::zeros(3, 3);
+    l[(0, 2)] = -dk;
+    l[(1, 1)] = -4.0 * ds / (1.0 + sin_a).powi(2);
+    l[(2, 0)] = dk;
+    l[(2, 2)] = 4.0 * ds / (1.0 + sin_a).powi(2);
+    l
+}
+
+/// dD/dμ of the Pitt–Peters damping D = V L⁻¹ (eqs. 2-26, 2-28, 2-29) at
+/// fixed λ and λ_m: diag(dV/dμ) L⁻¹ − diag(V) L⁻¹ (dL/dX) L⁻¹ dX/dμ.
+pub fn pitt_peters_damping_slope(flow: &Flow) -> Result<Mat<f64>, String> {
+    let fp = flow.parameters()?;
+    let slopes = flow.slopes()?;
+    let x = fp.skew_parameter;
+    let l_inv = inverse_checked(&influence(x), "the Pitt–Peters influence matrix L")?;
+    let dl = influence_slope(x);
+    let v = [fp.mean_state, fp.mass_flow, fp.mass_flow];
+    let dv = [slopes.mean_state, slopes.mass_flow, slopes.mass_flow];
+    let p = &(&l_inv * &dl) * &l_inv;
+    Ok(Mat::from_fn(3, 3, |i, j| {
+        dv[i] * l_inv[(i, j)] - v[i] * p[(i, j)] * slopes.skew_parameter
+    }))
 }

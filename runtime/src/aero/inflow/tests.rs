@@ -403,3 +403,42 @@ fn blade_sums() {
         assert_eq!(*f == 0.0, s.harmonic % 2 == 1);
     }
 }
+
+/// The damping's exact dD/dμ (fixed λ, λ_m) is the central difference of
+/// the damping itself, for both models, in hover-like, skewed and edgewise
+/// flows.
+#[test]
+fn damping_slopes_are_the_slopes_of_the_damping() {
+    let states = PetersHeStates::Total(10);
+    for (mu, lambda) in [(0.3, 0.05), (1.0, 0.02), (1.2, 0.0), (0.05, 0.1)] {
+        let flow = |m: f64| Flow::forward_flight(m, lambda, lambda);
+        let h = 1e-5;
+        let models: [(&str, &dyn Fn(&Flow) -> Mat<f64>, Mat<f64>); 2] = [
+            (
+                "Pitt–Peters",
+                &|f| pitt_peters(f, 1).unwrap().damping,
+                pitt_peters_damping_slope(&flow(mu)).unwrap(),
+            ),
+            (
+                "Peters–He",
+                &|f| peters_he_selected(states, f, 1).unwrap().damping,
+                peters_he_damping_slope(states, &flow(mu)).unwrap(),
+            ),
+        ];
+        for (name, damping, exact) in models {
+            let (up, down) = (damping(&flow(mu + h)), damping(&flow(mu - h)));
+            let big = (0..exact.nrows())
+                .flat_map(|i| (0..exact.ncols()).map(move |j| (i, j)))
+                .map(|(i, j)| exact[(i, j)].abs())
+                .fold(0.0, f64::max);
+            assert!(big > 0.0, "{name}");
+            for i in 0..exact.nrows() {
+                for j in 0..exact.ncols() {
+                    let fd = (up[(i, j)] - down[(i, j)]) / (2.0 * h);
+                    let d = (fd - exact[(i, j)]).abs() / big;
+                    assert!(d < 1e-7, "{name} μ {mu} λ {lambda} ({i}, {j}): {d:.1e}");
+                }
+            }
+        }
+    }
+}
