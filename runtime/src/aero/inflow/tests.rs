@@ -404,6 +404,9 @@ fn blade_sums() {
     }
 }
 
+/// A model's damping at a flow.
+type Damping<'a> = dyn Fn(&Flow) -> Mat<f64> + 'a;
+
 /// The damping's exact dD/dμ (fixed λ, λ_m) is the central difference of
 /// the damping itself, for both models, in hover-like, skewed and edgewise
 /// flows.
@@ -413,7 +416,7 @@ fn damping_slopes_are_the_slopes_of_the_damping() {
     for (mu, lambda) in [(0.3, 0.05), (1.0, 0.02), (1.2, 0.0), (0.05, 0.1)] {
         let flow = |m: f64| Flow::forward_flight(m, lambda, lambda);
         let h = 1e-5;
-        let models: [(&str, &dyn Fn(&Flow) -> Mat<f64>, Mat<f64>); 2] = [
+        let models: [(&str, &Damping, Mat<f64>); 2] = [
             (
                 "Pitt–Peters",
                 &|f| pitt_peters(f, 1).unwrap().damping,
