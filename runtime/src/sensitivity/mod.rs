@@ -475,7 +475,8 @@ impl Differentiator<'_, '_> {
     /// ∂(model)/∂U along the sweep: the aerodynamic blocks along the speed
     /// field's direction ([`scalar`]: a wing's U∞ moves u₀; Ω moves u₀ by
     /// r_root and u₁ by L; a rotor's U∞ moves u₀), and a rotor-speed sweep's
-    /// centrifugal ∂K/∂Ω.
+    /// centrifugal ∂K/∂Ω; for the inflow models V_ref and the flow move too
+    /// ([`inflow`]).
     fn along_sweep(&self, speed: f64) -> Result<StateSpace, AnalysisError> {
         let rotor = self.problem.settings.sweep.variable == SweepVariable::RotorSpeed;
         let states = match &self.aero {
