@@ -235,6 +235,93 @@ fn goland_theodorsen_k_matches_central_differences_and_scaling() {
     scaling_laws(&s);
 }
 
+/// pitt-peters-p on the Goland wing (V_ref = U, the fixed wing's flow):
+/// every sensitivity against central differences, and the scaling laws.
+#[test]
+fn goland_pitt_peters_p_matches_central_differences_and_scaling() {
+    let s = check_all(&shipped(
+        "goland.toml",
+        &["analysis.method=\"pitt-peters-p\""],
+    ));
+    scaling_laws(&s);
+}
+
+/// Every property of one segment (the one of the largest sensitivity), the
+/// air density and the forward speed, against central differences.
+fn check_segment(c: &Case, s: &SensitivityAnalysis) {
+    let segment = s
+        .flutter
+        .iter()
+        .find_map(|e| match e.parameter {
+            Parameter::Section { segment, .. } => Some(segment),
+            _ => None,
+        })
+        .expect("a section property");
+    let mut chosen: Vec<Parameter> = Property::ALL
+        .iter()
+        .map(|&property| Parameter::Section { segment, property })
+        .collect();
+    chosen.extend([Parameter::AirDensity, Parameter::ForwardSpeed]);
+    assert!(chosen
+        .iter()
+        .all(|p| s.flutter.iter().any(|e| e.parameter == *p)));
+    check_some(c, s, &chosen, 0);
+}
+
+/// pitt-peters-p on the Couch blade in hover (V_ref = ΩR, swept over Ω)
+/// with a steady through-flow λ = 0.02: the scaling laws over every
+/// parameter, and central differences of every property of the segment that
+/// matters most, the air density and the forward speed U∞ (whose derivative
+/// moves the blade flow's edgewise ratio 1 + μ, and with λ ≠ 0 the wake
+/// skew), of the flutter and the divergence point.
+#[test]
+fn couch_pitt_peters_p_matches_central_differences_and_scaling() {
+    let c = shipped(
+        "couch.toml",
+        &[
+            "analysis.method=\"pitt-peters-p\"",
+            "analysis.inflow_ratio=0.02",
+        ],
+    );
+    let s = sensitivity::analyse(&c).expect("the sensitivities");
+    assert!(s.divergence.is_some());
+    scaling_laws(&s);
+    check_segment(&c, &s);
+}
+
+/// peters-he-p (3 states) on the NREL 5 MW blade in hover: as the Couch
+/// blade's pitt-peters-p.
+#[test]
+fn nrel_peters_he_p_matches_central_differences_and_scaling() {
+    let c = shipped(
+        "nrel-5mw.toml",
+        &["analysis.method=\"peters-he-p\"", "analysis.states=3"],
+    );
+    let s = sensitivity::analyse(&c).expect("the sensitivities");
+    scaling_laws(&s);
+    check_segment(&c, &s);
+}
+
+/// peters-he-p (3 states) on the Couch blade in forward flight, swept over
+/// U∞ at Ω0 (Table 5.10), with a steady through-flow λ = 0.02: Ω0 is a
+/// parameter, moving U(x), V_ref = ΩR and the blade flow's edgewise ratio
+/// 1 + U∞/(ΩR) (and with it the wake skew); checked against central
+/// differences and the scaling laws with Ω0.
+#[test]
+fn couch_forward_flight_peters_he_p_matches_central_differences_and_scaling() {
+    let c = shipped(
+        "couch-forward-flight.toml",
+        &[
+            "analysis.method=\"peters-he-p\"",
+            "analysis.states=3",
+            "analysis.inflow_ratio=0.02",
+        ],
+    );
+    let s = sensitivity::analyse(&c).expect("the sensitivities");
+    scaling_laws(&s);
+    check_some(&c, &s, &[Parameter::RotorSpeed, Parameter::AirDensity], 2);
+}
+
 #[test]
 fn nrel_wagner_p_matches_central_differences_and_scaling() {
     let s = check_all(&shipped("nrel-5mw.toml", &[]));
@@ -610,6 +697,11 @@ fn random_wings_theodorsen_pk_match_central_differences() {
 }
 
 #[test]
+fn random_blades_pitt_peters_p_match_central_differences() {
+    random_structures(true, "pitt-peters-p", 2);
+}
+
+#[test]
 fn random_blades_match_central_differences() {
     random_structures(true, "wagner-p", 6);
 }
@@ -644,13 +736,14 @@ fn the_command_reports_and_refuses() {
     assert_eq!(rows[0]["parameter"], "segment 1 gj");
     assert!(std::fs::read_to_string(&svg).unwrap().contains("<svg"));
     std::fs::remove_dir_all(&dir).unwrap();
+    let couch = common::case("couch.toml");
     let e = common::exits(
         2,
         &[
             "sensitivity",
-            common::s(&goland),
+            common::s(&couch),
             "--method",
-            "pitt-peters-p",
+            "theodorsen-pk",
         ],
     );
     assert!(e.contains("--method"), "{e}");
