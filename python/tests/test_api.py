@@ -184,8 +184,9 @@ def test_sensitivities_equal_the_cli(tmp_path):
     s.plot(tmp_path / "py.svg")
     run_cli("sensitivity", str(GOLAND), "--method", "wagner-p", "--plot", str(tmp_path / "cli.svg"))
     assert (tmp_path / "py.svg").read_bytes() == (tmp_path / "cli.svg").read_bytes()
+    # A method without sensitivities is refused, naming the key.
     with pytest.raises(aeroflutter.InputError) as caught:
-        aeroflutter.sensitivity(aeroflutter.load(GOLAND), method="pitt-peters-p")
+        aeroflutter.sensitivity(aeroflutter.load(COUCH), method="loewy-k")
     assert caught.value.key == "method"
 
 
