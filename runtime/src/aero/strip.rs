@@ -278,10 +278,38 @@ pub fn rotor_force(
     at: &Operating,
     deficiency: &dyn Fn(f64, &Section) -> c64,
 ) -> Mat<c64> {
+    let coefficients: Vec<[c64; 4]> = quadrature
+        .nodes
+        .iter()
+        .map(|node| {
+            let s = &node.section;
+            let b = s.half_chord();
+            let u = at.speed_at(node.r);
+            let c = if u > 0.0 {
+                deficiency(b * omega / u, s)
+            } else {
+                c64::new(0.5, 0.0)
+            };
+            section_coefficients(rho, b, s.elastic_axis, u.max(0.0), omega, c)
+        })
+        .collect();
+    force_of_node_coefficients(quadrature, nw, nt, &coefficients)
+}
+
+/// The generalized force of a blade whose quadrature nodes carry the load
+/// coefficients (L_h, L_θ, M_h, M_θ) of [`section_coefficients`] (or their
+/// derivatives: F is linear in them), one per node: the quadrature of
+/// [`rotor_force`].
+pub(crate) fn force_of_node_coefficients(
+    quadrature: &SpanQuadrature,
+    nw: usize,
+    nt: usize,
+    coefficients: &[[c64; 4]],
+) -> Mat<c64> {
     let n = nw + nt;
     let nodes = quadrature.nodes.len();
     let (w, theta) = quadrature.shape_matrices();
-    if nodes == 0 || w.ncols() != nw || theta.ncols() != nt {
+    if nodes == 0 || w.ncols() != nw || theta.ncols() != nt || coefficients.len() != nodes {
         return Mat::zeros(n, n);
     }
     // F[W rows] = Wᵀ P_W and F[Θ rows] = Θᵀ P_Θ, with W, Θ the shape values
@@ -293,17 +321,7 @@ pub fn rotor_force(
         Mat::<f64>::zeros(nodes, n),
         Mat::<f64>::zeros(nodes, n),
     ];
-    for (k, node) in quadrature.nodes.iter().enumerate() {
-        let s = &node.section;
-        let b = s.half_chord();
-        let u = at.speed_at(node.r);
-        let c = if u > 0.0 {
-            deficiency(b * omega / u, s)
-        } else {
-            c64::new(0.5, 0.0)
-        };
-        let [l_h, l_t, m_h, m_t] =
-            section_coefficients(rho, b, s.elastic_axis, u.max(0.0), omega, c);
+    for (k, (node, &[l_h, l_t, m_h, m_t])) in quadrature.nodes.iter().zip(coefficients).enumerate() {
         let wt = node.weight;
         let (l_h, l_t, m_h, m_t) = (-l_h * wt, -l_t * wt, m_h * wt, m_t * wt);
         for j in 0..nw {

@@ -10,7 +10,7 @@
 //!   dU_F/dθ = −Re(∂λ/∂θ) / Re(∂λ/∂U),
 //!   dω_F/dθ = Im(∂λ/∂θ) + Im(∂λ/∂U) dU_F/dθ
 //! (U is the sweep variable: the airspeed of a wing, Ω of a rotor-speed
-//! sweep). The p-k method on a wing differentiates its harmonic flutter
+//! sweep). The p-k and k methods differentiate their harmonic flutter
 //! determinant instead ([`pk_method`]). The divergence point U_D, where a
 //! real root crosses zero, is where the static stiffness is singular:
 //! dU_D/dθ = −(∂μ/∂θ)/(∂μ/∂U) of its eigenvalue μ = 0 ([`divergence`]).
@@ -30,7 +30,7 @@ use crate::aero::dynamic_inflow::{InflowKind, InflowTheory};
 use crate::aero::finite_state::{SectionStates, DEGREES};
 use crate::aero::section_blocks::{self, SectionInput};
 use crate::aero::{peters_2d, wagner, StateSpace, Theory};
-use crate::case::{Case, FlutterSettings, Kind, Method, SweepVariable, TheorySettings};
+use crate::case::{Case, FlutterSettings, Method, SweepVariable, TheorySettings};
 use crate::error::{AnalysisError, Error, InputError};
 use crate::flutter::{self, FlutterAnalysis};
 use crate::model::Model;
@@ -229,7 +229,7 @@ enum Support {
     StateSpace(SectionStates),
     /// The p method on a dynamic-inflow model, with its steady inflow ratio λ.
     Inflow(InflowKind, f64),
-    /// The p-k method with Theodorsen's strip theory on a wing.
+    /// The p-k (or k) method with Theodorsen's strip theory.
     Harmonic,
 }
 
@@ -237,10 +237,9 @@ enum Support {
 /// the full model, over any sweep variable (the blocks' derivatives along
 /// the speed field, [`scalar`]); the dynamic-inflow theories (p method)
 /// likewise ([`inflow`]); theodorsen-pk and theodorsen-k
-/// on a wing; no structural damping. Bad input otherwise.
+/// on wings and blades; no structural damping. Bad input otherwise.
 fn supported(case: &Case, settings: &FlutterSettings) -> Result<Support, InputError> {
     let refuse = |key: &str, why: String| InputError::new(&case.file, Some(key), None, why);
-    let wing = matches!(case.kind, Kind::Wing);
     let support = match settings.theory {
         TheorySettings::Wagner { aspect_ratio } => {
             Support::StateSpace(wagner::jones_states(aspect_ratio))
@@ -255,10 +254,10 @@ fn supported(case: &Case, settings: &FlutterSettings) -> Result<Support, InputEr
             states,
             inflow_ratio,
         } => Support::Inflow(InflowKind::PetersHe(states), inflow_ratio),
-        // On a wing the k method's flutter point (g = 0) is the p-k method's:
-        // both are the zero of the same harmonic flutter determinant.
+        // The k method's flutter point (g = 0) is the p-k method's: both are
+        // the zero of the same harmonic flutter determinant.
         TheorySettings::Theodorsen
-            if matches!(settings.method, Method::TheodorsenPk | Method::TheodorsenK) && wing =>
+            if matches!(settings.method, Method::TheodorsenPk | Method::TheodorsenK) =>
         {
             Support::Harmonic
         }
@@ -266,9 +265,8 @@ fn supported(case: &Case, settings: &FlutterSettings) -> Result<Support, InputEr
             return Err(refuse(
                 "analysis.method",
                 format!(
-                    "sensitivities are implemented for wagner-p, peters-2d-p, pitt-peters-p, peters-he-p and (on a wing) theodorsen-pk and theodorsen-k, not yet for {}{}",
-                    settings.method.name(),
-                    if wing { "" } else { " on a rotor" }
+                    "sensitivities are implemented for wagner-p, peters-2d-p, pitt-peters-p, peters-he-p, theodorsen-pk and theodorsen-k, not yet for {}",
+                    settings.method.name()
                 ),
             ))
         }
@@ -317,7 +315,7 @@ impl<'p, 'a> Linearisation<'p, 'a> {
                 *kind,
                 *ratio,
             )))),
-            Support::Harmonic => Linearisation::Pk(PkDifferentiator { problem }),
+            Support::Harmonic => Linearisation::Pk(PkDifferentiator::new(problem)),
         }
     }
 

@@ -1,17 +1,23 @@
-//! The sensitivities of the p-k method on a wing (Theodorsen's strip theory).
+//! The sensitivities of the p-k and k methods (Theodorsen's strip theory) on
+//! wings and blades.
 //!
 //! At a p-k flutter point p = iω, so the p-k equation is the harmonic one,
 //!   T(ω, U, θ) x = (−ω²M + K − F(ω, U)) x = 0,
-//! with F the strip loads of eqs. 3-15..3-20 at k = bω/U. With μ the
+//! with F the strip loads of eqs. 3-15..3-20 at k = bω/U (on a blade eqs.
+//! 4-19..4-22 at k(r) = bω/U(r), U = Ωr + U∞ of eq. 4-30, and K(Ω) with its
+//! centrifugal terms; U is then the sweep variable Ω or U∞). With μ the
 //! eigenvalue of T nearest zero (right vector x, left y), the point is
 //! μ(ω, U) = 0, refined by Newton's method on its real and imaginary parts;
 //! along the boundary ∂μ/∂ω dω + ∂μ/∂U dU + ∂μ/∂θ dθ = 0, two real equations
 //! for dω/dθ and dU/dθ, with ∂μ/∂ζ = yᴴ ∂T/∂ζ x / (yᴴx) and
 //!   ∂T/∂ω = −2ωM − ∂F/∂ω,  ∂T/∂U = −∂F/∂U,  ∂T/∂θ = ∂K − ω²∂M − ∂F/∂θ.
-//! ∂F is the same generated assembly with the derivatives of the section
-//! coefficients (forward-mode, `aero::strip::section_coefficients_dual`),
+//! ∂F is the same generated assembly (a blade's: the same span quadrature,
+//! in which a segment's property moves that segment's nodes alone) with the
+//! derivatives of the section coefficients (forward-mode,
+//! `aero::strip::section_coefficients_dual`), on a blade with dU(r)/dΩ = r,
 //! and the dependence of C(k) on k through dC/dk in closed form
-//! (`aero::theodorsen::theodorsen_derivative`).
+//! (`aero::theodorsen::theodorsen_derivative`); along Ω, ∂T/∂Ω adds the
+//! centrifugal ∂K/∂Ω.
 //!
 //! At ω = 0 the same matrix is the static one, T(0, U) = K − F(0, U) with
 //! C(0) = 1: static divergence is the airspeed U_D where its real
@@ -19,12 +25,18 @@
 //!   dU_D/dθ = −(yᴴ ∂T(0)/∂θ x)/(yᴴ ∂T(0)/∂U x).
 
 use super::eigenvalue::{dot, nearest_index};
-use super::{Parameter, Property};
-use crate::aero::strip::{force_of_coefficients, section_coefficients_dual, Dual};
+use super::inflow::Direction;
+use super::{Parameter, Property, FORWARD_SPEED, ROTOR_SPEED};
+use crate::aero::strip::{
+    force_of_coefficients, force_of_node_coefficients, section_coefficients_dual, Dual,
+};
 use crate::aero::theodorsen::{theodorsen, theodorsen_derivative};
 use crate::error::AnalysisError;
 use crate::linalg;
+use crate::case::{Kind, SweepVariable};
 use crate::problem::FlutterProblem;
+use crate::quadrature::{SpanQuadrature, DEFAULT_NODES};
+use crate::section::Section;
 use crate::solver::{FlutterPoint, Plant};
 use crate::structure::Structure;
 use faer::{c64, Mat};
@@ -35,7 +47,8 @@ enum Seed {
     Density,
     HalfChord(usize),
     ElasticAxis(usize),
-    Speed,
+    /// The speeds (Ω, U∞) along a direction: dU(r) = dΩ r + dU∞.
+    Speeds(Direction),
     Frequency,
 }
 
@@ -49,8 +62,42 @@ pub(super) struct PkPoint {
     along: (c64, c64),
 }
 
+/// The span quadrature of a blade's strip loads (`aero::strip::rotor_force`)
+/// with the segment of each node.
+struct BladeNodes {
+    quadrature: SpanQuadrature,
+    segments: Vec<Option<usize>>,
+}
+
 pub(super) struct PkDifferentiator<'p, 'a> {
-    pub problem: &'p FlutterProblem<'a>,
+    problem: &'p FlutterProblem<'a>,
+    /// A blade's nodes; a wing's loads are the exact kernels.
+    blade: Option<BladeNodes>,
+}
+
+impl<'p, 'a> PkDifferentiator<'p, 'a> {
+    pub fn new(problem: &'p FlutterProblem<'a>) -> Self {
+        let model = problem.model;
+        let span = &model.case.span;
+        let blade = matches!(model.case.kind, Kind::Rotor { .. }).then(|| {
+            let quadrature = SpanQuadrature::new(span, &model.basis, DEFAULT_NODES);
+            let segments = quadrature
+                .nodes
+                .iter()
+                .map(|node| {
+                    let x = span.x(node.r);
+                    span.segments
+                        .iter()
+                        .position(|g| span.x(g.from) < x && x < span.x(g.to))
+                })
+                .collect();
+            BladeNodes {
+                quadrature,
+                segments,
+            }
+        });
+        PkDifferentiator { problem, blade }
+    }
 }
 
 impl PkDifferentiator<'_, '_> {
@@ -60,25 +107,45 @@ impl PkDifferentiator<'_, '_> {
             .into_owned()
     }
 
-    /// ∂F/∂(seed) at (ω, U).
+    /// The direction of the sweep variable in the speeds (a wing's airspeed is U∞).
+    fn sweep(&self) -> Direction {
+        match self.problem.settings.sweep.variable {
+            SweepVariable::RotorSpeed => ROTOR_SPEED,
+            SweepVariable::Airspeed | SweepVariable::ForwardSpeed => FORWARD_SPEED,
+        }
+    }
+
+    /// ∂K/∂(speeds) along a direction: the centrifugal ∂K/∂Ω dΩ
+    /// (eqs. 4-15..4-18), where the direction moves Ω.
+    fn centrifugal(&self, speed: f64, direction: Direction) -> Option<Mat<f64>> {
+        let model = self.problem.model;
+        let omega = self.problem.operating(speed).rotor_speed;
+        (direction.rotor_speed != 0.0).then(|| {
+            let dk = Structure::rotor_speed_derivative(&model.integrator, model.basis, omega);
+            Mat::from_fn(dk.nrows(), dk.ncols(), |i, j| direction.rotor_speed * dk[(i, j)])
+        })
+    }
+
+    /// ∂F/∂(seed) at (ω, U): the section coefficients differentiated forward
+    /// (with dC/dk · dk, k = bω/U) in the wing's kernels or in the blade's
+    /// quadrature, where k(r) = bω/U(r) varies along the span and a
+    /// segment's property moves the nodes of that segment alone.
     fn force_derivative(&self, omega: f64, speed: f64, seed: Seed) -> Mat<c64> {
         let model = self.problem.model;
         let rho = model.case.air_density;
-        let coefficients: Vec<[c64; 4]> = model
-            .case
-            .span
-            .segments
-            .iter()
-            .enumerate()
-            .map(|(s, g)| {
-                let b = g.section.half_chord();
-                let a = g.section.elastic_axis;
-                let one = |hit: bool| if hit { 1.0 } else { 0.0 };
-                let d_b = one(seed == Seed::HalfChord(s));
-                let d_u = one(seed == Seed::Speed);
-                let d_w = one(seed == Seed::Frequency);
-                let k = b * omega / speed;
-                let dk = d_b * omega / speed + b * d_w / speed - b * omega * d_u / (speed * speed);
+        let at = self.problem.operating(speed);
+        let one = |hit: bool| if hit { 1.0 } else { 0.0 };
+        let d_w = one(seed == Seed::Frequency);
+        // The coefficients of a section of segment s in a local stream u, du per unit seed.
+        let station = |s: Option<usize>, section: &Section, u: f64, d_u: f64| -> [c64; 4] {
+            let b = section.half_chord();
+            let a = section.elastic_axis;
+            let d_b = one(s.is_some() && seed == Seed::HalfChord(s.unwrap_or(0)));
+            let d_a = one(s.is_some() && seed == Seed::ElasticAxis(s.unwrap_or(0)));
+            // In still air the circulatory terms vanish and C is not evaluated (`rotor_force`).
+            let (c, u, d_u) = if u > 0.0 {
+                let k = b * omega / u;
+                let dk = d_b * omega / u + b * d_w / u - b * omega * d_u / (u * u);
                 let c = Dual {
                     v: theodorsen(k),
                     d: if dk == 0.0 {
@@ -87,18 +154,54 @@ impl PkDifferentiator<'_, '_> {
                         theodorsen_derivative(k) * dk
                     },
                 };
-                let d = section_coefficients_dual(
-                    Dual::real(rho, one(seed == Seed::Density)),
-                    Dual::real(b, d_b),
-                    Dual::real(a, one(seed == Seed::ElasticAxis(s))),
-                    Dual::real(speed, d_u),
-                    Dual::real(omega, d_w),
-                    c,
-                );
-                [d[0].d, d[1].d, d[2].d, d[3].d]
-            })
-            .collect();
-        force_of_coefficients(&model.integrator, &model.basis, &coefficients)
+                (c, u, d_u)
+            } else {
+                (Dual::real(0.5, 0.0), 0.0, 0.0)
+            };
+            let d = section_coefficients_dual(
+                Dual::real(rho, one(seed == Seed::Density)),
+                Dual::real(b, d_b),
+                Dual::real(a, d_a),
+                Dual::real(u, d_u),
+                Dual::real(omega, d_w),
+                c,
+            );
+            [d[0].d, d[1].d, d[2].d, d[3].d]
+        };
+        let along = match seed {
+            Seed::Speeds(d) => d,
+            _ => Direction {
+                rotor_speed: 0.0,
+                forward_speed: 0.0,
+            },
+        };
+        match &self.blade {
+            None => {
+                let coefficients: Vec<[c64; 4]> = model
+                    .case
+                    .span
+                    .segments
+                    .iter()
+                    .enumerate()
+                    .map(|(s, g)| station(Some(s), &g.section, speed, along.forward_speed))
+                    .collect();
+                force_of_coefficients(&model.integrator, &model.basis, &coefficients)
+            }
+            Some(blade) => {
+                let coefficients: Vec<[c64; 4]> = blade
+                    .quadrature
+                    .nodes
+                    .iter()
+                    .zip(&blade.segments)
+                    .map(|(node, &s)| {
+                        let d_u = along.rotor_speed * node.r + along.forward_speed;
+                        station(s, &node.section, at.speed_at(node.r), d_u)
+                    })
+                    .collect();
+                let (nw, nt) = (model.basis.nw, model.basis.nt);
+                force_of_node_coefficients(&blade.quadrature, nw, nt, &coefficients)
+            }
+        }
     }
 
     /// T(ω, U).
@@ -119,12 +222,20 @@ impl PkDifferentiator<'_, '_> {
     fn along(&self, omega: f64, speed: f64, s: &Structure, x: &[c64], y: &[c64]) -> (c64, c64) {
         let n = x.len();
         let fw = self.force_derivative(omega, speed, Seed::Frequency);
-        let fu = self.force_derivative(omega, speed, Seed::Speed);
         let tw = Mat::from_fn(n, n, |i, j| {
             c64::new(-2.0 * omega * s.mass[(i, j)], 0.0) - fw[(i, j)]
         });
-        let tu = Mat::from_fn(n, n, |i, j| -fu[(i, j)]);
-        (form(y, &tw, x), form(y, &tu, x))
+        (form(y, &tw, x), form(y, &self.speeds_derivative(omega, speed, self.sweep()), x))
+    }
+
+    /// ∂T/∂(speeds) along a direction = ∂K/∂Ω dΩ − ∂F/∂(speeds).
+    fn speeds_derivative(&self, omega: f64, speed: f64, direction: Direction) -> Mat<c64> {
+        let f = self.force_derivative(omega, speed, Seed::Speeds(direction));
+        let n = f.nrows();
+        match self.centrifugal(speed, direction) {
+            Some(dk) => Mat::from_fn(n, n, |i, j| c64::new(dk[(i, j)], 0.0) - f[(i, j)]),
+            None => negate(&f),
+        }
     }
 
     /// Newton's method on μ(ω, U) = 0 from the executor's flutter point.
@@ -185,13 +296,21 @@ impl PkDifferentiator<'_, '_> {
         let n = model.basis.size();
         match parameter {
             Parameter::AirDensity => negate(&self.force_derivative(omega, speed, Seed::Density)),
-            // Keys of a rotor or of wagner-p: Theodorsen's loads on a wing do not depend on them.
-            Parameter::ForwardSpeed | Parameter::RotorSpeed | Parameter::AspectRatio => {
-                Mat::zeros(n, n)
-            }
+            // The speed that is not the sweep variable, on a rotor.
+            Parameter::ForwardSpeed => self.speeds_derivative(omega, speed, FORWARD_SPEED),
+            Parameter::RotorSpeed => self.speeds_derivative(omega, speed, ROTOR_SPEED),
+            // A key of wagner-p: Theodorsen's loads do not depend on it.
+            Parameter::AspectRatio => Mat::zeros(n, n),
             Parameter::Section { segment, property } => match property.structural() {
                 Some(sp) => {
-                    let d = Structure::derivative(&model.integrator, model.basis, 0.0, segment, sp);
+                    let rotor_speed = self.problem.operating(speed).rotor_speed;
+                    let d = Structure::derivative(
+                        &model.integrator,
+                        model.basis,
+                        rotor_speed,
+                        segment,
+                        sp,
+                    );
                     Mat::from_fn(n, n, |i, j| {
                         c64::new(d.stiffness[(i, j)] - omega * omega * d.mass[(i, j)], 0.0)
                     })
@@ -208,15 +327,15 @@ impl PkDifferentiator<'_, '_> {
     /// Newton's method on μ(U) = 0, μ the real eigenvalue nearest zero of
     /// the static matrix T(0, U) = K − F(0, U) (the divergence condition
     /// det T(0, U) = 0; C(0) = 1), from the executor's divergence point,
-    /// with ∂μ/∂U = yᴴ ∂T/∂U x / (yᴴx), ∂T/∂U = −∂F(0, U)/∂U.
+    /// with ∂μ/∂U = yᴴ ∂T/∂U x / (yᴴx), ∂T/∂U = −∂F(0, U)/∂U (+ ∂K/∂Ω
+    /// of a rotor-speed sweep).
     pub fn refine_static(&self, speed: f64) -> Result<StaticPoint, AnalysisError> {
         let mut speed = speed;
-        let s = self.structure(speed);
         for iteration in 0..8 {
+            let s = self.structure(speed);
             let t = self.t(0.0, speed, &s)?;
             let (mu, x, y) = null_pair(&t)?;
-            let fu = self.force_derivative(0.0, speed, Seed::Speed);
-            let along = -form(&y, &fu, &x);
+            let along = form(&y, &self.speeds_derivative(0.0, speed, self.sweep()), &x);
             let scale = dot(&y, &x);
             if (along / scale).re == 0.0 {
                 return Err(AnalysisError(
