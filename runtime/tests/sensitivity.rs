@@ -222,6 +222,44 @@ fn goland_theodorsen_pk_matches_central_differences_and_scaling() {
     scaling_laws(&s);
 }
 
+/// theodorsen-pk on the Couch blade in hover, swept over Ω: the loads are
+/// the span quadrature at k(r) = bω/(Ωr), so a segment's property moves its
+/// own nodes, and Ω moves U(r) = Ωr and the centrifugal stiffness. Every
+/// property of the tip segment and the air density against central
+/// differences of the flutter and the divergence point; the scaling laws
+/// over every parameter.
+#[test]
+fn couch_theodorsen_pk_matches_central_differences_and_scaling() {
+    let c = shipped("couch.toml", &["analysis.method=\"theodorsen-pk\""]);
+    let s = sensitivity::analyse(&c).expect("the sensitivities");
+    scaling_laws(&s);
+    let tip = c.span.segments.len() - 1;
+    let mut chosen: Vec<Parameter> = Property::ALL
+        .iter()
+        .map(|&property| Parameter::Section {
+            segment: tip,
+            property,
+        })
+        .collect();
+    chosen.push(Parameter::AirDensity);
+    check_some(&c, &s, &chosen, 0);
+}
+
+/// theodorsen-k on the Couch blade in forward flight, swept over U∞: the
+/// k method's g = 0 point on a rotor is the zero of the same determinant;
+/// Ω0 (through U(r) = Ωr + U∞ and the centrifugal stiffness) and the air
+/// density against central differences of two full k-method analyses each.
+#[test]
+fn couch_forward_flight_theodorsen_k_matches_central_differences_and_scaling() {
+    let c = shipped(
+        "couch-forward-flight.toml",
+        &["analysis.method=\"theodorsen-k\""],
+    );
+    let s = sensitivity::analyse(&c).expect("the sensitivities");
+    scaling_laws(&s);
+    check_some(&c, &s, &[Parameter::RotorSpeed, Parameter::AirDensity], 0);
+}
+
 /// On a wing the k method's flutter point is the p-k method's (both the zero
 /// of the harmonic flutter determinant at g = 0), so its sensitivities are
 /// the same linearisation; checked against central differences of two full
@@ -702,13 +740,18 @@ fn random_blades_pitt_peters_p_match_central_differences() {
 }
 
 #[test]
+fn random_blades_theodorsen_pk_match_central_differences() {
+    random_structures(true, "theodorsen-pk", 2);
+}
+
+#[test]
 fn random_blades_match_central_differences() {
     random_structures(true, "wagner-p", 6);
 }
 
 /// The command prints the table, and with --json every parameter, sorted
 /// by |θ/U·dU/dθ|; --plot writes the span plot; a method it does not
-/// support is bad input (exit 2) naming the key.
+/// support (loewy-k) is bad input (exit 2) naming the key.
 #[test]
 fn the_command_reports_and_refuses() {
     let dir = std::env::temp_dir().join(format!("aeroflutter-sens-{}", std::process::id()));
@@ -739,12 +782,7 @@ fn the_command_reports_and_refuses() {
     let couch = common::case("couch.toml");
     let e = common::exits(
         2,
-        &[
-            "sensitivity",
-            common::s(&couch),
-            "--method",
-            "theodorsen-pk",
-        ],
+        &["sensitivity", common::s(&couch), "--method", "loewy-k"],
     );
     assert!(e.contains("--method"), "{e}");
 }

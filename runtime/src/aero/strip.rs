@@ -321,7 +321,8 @@ pub(crate) fn force_of_node_coefficients(
         Mat::<f64>::zeros(nodes, n),
         Mat::<f64>::zeros(nodes, n),
     ];
-    for (k, (node, &[l_h, l_t, m_h, m_t])) in quadrature.nodes.iter().zip(coefficients).enumerate() {
+    for (k, (node, &[l_h, l_t, m_h, m_t])) in quadrature.nodes.iter().zip(coefficients).enumerate()
+    {
         let wt = node.weight;
         let (l_h, l_t, m_h, m_t) = (-l_h * wt, -l_t * wt, m_h * wt, m_t * wt);
         for j in 0..nw {

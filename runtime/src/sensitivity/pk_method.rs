@@ -31,9 +31,9 @@ use crate::aero::strip::{
     force_of_coefficients, force_of_node_coefficients, section_coefficients_dual, Dual,
 };
 use crate::aero::theodorsen::{theodorsen, theodorsen_derivative};
+use crate::case::{Kind, SweepVariable};
 use crate::error::AnalysisError;
 use crate::linalg;
-use crate::case::{Kind, SweepVariable};
 use crate::problem::FlutterProblem;
 use crate::quadrature::{SpanQuadrature, DEFAULT_NODES};
 use crate::section::Section;
@@ -122,7 +122,9 @@ impl PkDifferentiator<'_, '_> {
         let omega = self.problem.operating(speed).rotor_speed;
         (direction.rotor_speed != 0.0).then(|| {
             let dk = Structure::rotor_speed_derivative(&model.integrator, model.basis, omega);
-            Mat::from_fn(dk.nrows(), dk.ncols(), |i, j| direction.rotor_speed * dk[(i, j)])
+            Mat::from_fn(dk.nrows(), dk.ncols(), |i, j| {
+                direction.rotor_speed * dk[(i, j)]
+            })
         })
     }
 
@@ -225,7 +227,10 @@ impl PkDifferentiator<'_, '_> {
         let tw = Mat::from_fn(n, n, |i, j| {
             c64::new(-2.0 * omega * s.mass[(i, j)], 0.0) - fw[(i, j)]
         });
-        (form(y, &tw, x), form(y, &self.speeds_derivative(omega, speed, self.sweep()), x))
+        (
+            form(y, &tw, x),
+            form(y, &self.speeds_derivative(omega, speed, self.sweep()), x),
+        )
     }
 
     /// ∂T/∂(speeds) along a direction = ∂K/∂Ω dΩ − ∂F/∂(speeds).
