@@ -138,12 +138,13 @@ impl PkDifferentiator<'_, '_> {
         let at = self.problem.operating(speed);
         let one = |hit: bool| if hit { 1.0 } else { 0.0 };
         let d_w = one(seed == Seed::Frequency);
-        // The coefficients of a section of segment s in a local stream u, du per unit seed.
+        // The coefficients' derivatives at a section of segment s in a local
+        // stream u that moves by d_u per unit seed.
         let station = |s: Option<usize>, section: &Section, u: f64, d_u: f64| -> [c64; 4] {
             let b = section.half_chord();
             let a = section.elastic_axis;
-            let d_b = one(s.is_some() && seed == Seed::HalfChord(s.unwrap_or(0)));
-            let d_a = one(s.is_some() && seed == Seed::ElasticAxis(s.unwrap_or(0)));
+            let d_b = one(matches!((seed, s), (Seed::HalfChord(t), Some(s)) if t == s));
+            let d_a = one(matches!((seed, s), (Seed::ElasticAxis(t), Some(s)) if t == s));
             // In still air the circulatory terms vanish and C is not evaluated (`rotor_force`).
             let (c, u, d_u) = if u > 0.0 {
                 let k = b * omega / u;
