@@ -291,10 +291,10 @@ fn first_error<T>(
     case.error(py, e, options)
 }
 
-/// The flutter sensitivities of a case (the p method's theories, or
-/// theodorsen-pk on a wing): dU_F/dθ of every section property of every
-/// segment or station and of the air density, exact, at the first flutter
-/// point.
+/// The flutter sensitivities of a case (every method but loewy-k):
+/// dU_F/dθ of every section property of every segment or station and of the
+/// scalar keys, exact, at the first flutter point (and the divergence
+/// point where the sweep has one).
 #[pyfunction]
 #[pyo3(signature = (case, method = None))]
 fn sensitivity(
