@@ -22,6 +22,18 @@ pub struct Structure {
 }
 
 impl Structure {
+    /// Zero M and K on a basis: the structure a model's aerodynamic blocks
+    /// are assembled onto alone (the unit models, the sensitivities' derivative
+    /// blocks).
+    pub fn zero(basis: Basis) -> Structure {
+        let n = basis.size();
+        Structure {
+            basis,
+            mass: Mat::zeros(n, n),
+            stiffness: Mat::zeros(n, n),
+        }
+    }
+
     /// Assembles M and K at rotor speed Ω (rad/s; 0 for a wing or a parked blade).
     ///
     /// Wing: eqs. 3-22..3-28. Rotor: eqs. 4-11..4-18 with three corrections

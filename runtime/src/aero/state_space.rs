@@ -230,12 +230,7 @@ impl UnitModels {
         };
         let cell = &self.cells[usize::from(at.rotor_speed != 0.0)];
         let cached = cell.get_or_init(|| {
-            let n = structure.basis.size();
-            let empty = Structure {
-                basis: structure.basis,
-                mass: Mat::zeros(n, n),
-                stiffness: Mat::zeros(n, n),
-            };
+            let empty = Structure::zero(structure.basis);
             Ok((unit_at, structure.basis, unit(&empty, &unit_at)?))
         });
         let (key, basis, model) = match cached {

@@ -90,12 +90,7 @@ impl Differentiator<'_, '_> {
         frozen: impl Fn(Frozen) -> Frozen,
     ) -> Result<StateSpace, AnalysisError> {
         let model = self.problem.model;
-        let n = model.basis.size();
-        let empty = Structure {
-            basis: model.basis,
-            mass: Mat::zeros(n, n),
-            stiffness: Mat::zeros(n, n),
-        };
+        let empty = Structure::zero(model.basis);
         let (at, mut inflow) = theory.frozen(&self.at(speed))?;
         if !own {
             let nz = inflow.len();

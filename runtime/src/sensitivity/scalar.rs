@@ -31,12 +31,7 @@ impl Differentiator<'_, '_> {
         states: &SectionStates,
     ) -> StateSpace {
         let model = self.problem.model;
-        let n = model.basis.size();
-        let empty = Structure {
-            basis: model.basis,
-            mass: Mat::zeros(n, n),
-            stiffness: Mat::zeros(n, n),
-        };
+        let empty = Structure::zero(model.basis);
         finite_state::state_space_with(
             add,
             &empty,
