@@ -1,8 +1,8 @@
 //! The whole sensitivity table of the NREL 5 MW blade (cases/nrel-5mw.toml,
-//! wagner-p: 17 segments × 7 properties and the air density) next to one
-//! flutter analysis of it. The table includes that analysis, the Newton
-//! refinement of its flutter point and the exact derivatives; the target is
-//! at most two analyses' time.
+//! wagner-p: 17 segments × 7 properties, the air density and the other
+//! speed key) next to one flutter analysis of it. The table includes that
+//! analysis, the Newton refinement of its flutter and divergence points and
+//! the exact derivatives of both; the target is at most two analyses' time.
 
 use aeroflutter::case;
 use aeroflutter::flutter;
