@@ -9,6 +9,7 @@ use crate::model::Model;
 use crate::problem::{above_zero, linspace, FlutterProblem};
 use crate::solver::{trace, DivergencePoint, FlutterPoint, Trace};
 use faer::Mat;
+use rayon::prelude::*;
 
 /// The outcome of `aeroflutter flutter`.
 #[derive(Clone, Debug)]
@@ -177,7 +178,7 @@ pub fn execute(problem: &FlutterProblem) -> Result<FlutterAnalysis, AnalysisErro
 /// in one step are found one by one). Points whose solve fails are skipped;
 /// the warning on them (if any) is returned, `describe` naming a point.
 pub(crate) fn divergence(
-    static_stiffness: &dyn Fn(f64) -> Result<Mat<f64>, AnalysisError>,
+    static_stiffness: &(dyn Fn(f64) -> Result<Mat<f64>, AnalysisError> + Sync),
     from: f64,
     to: f64,
     points: usize,
@@ -185,21 +186,26 @@ pub(crate) fn divergence(
 ) -> (Vec<DivergencePoint>, Option<String>) {
     let negatives = |u: f64| -> Result<usize, AnalysisError> {
         let s = static_stiffness(u)?;
-        let e = linalg::eig_real(s.as_ref()).map_err(|e| {
+        let values = linalg::eigenvalues_real(s.as_ref()).map_err(|e| {
             AnalysisError(format!(
                 "the static stiffness at {u:.4} could not be solved ({e})"
             ))
         })?;
-        Ok(e.values
+        Ok(values
             .iter()
             .filter(|v| v.re < 0.0 && v.im.abs() <= 1e-9 * v.re.abs())
             .count())
     };
+    // The scan's points are independent: counted in parallel, walked in order.
+    let scan: Vec<(f64, Result<usize, AnalysisError>)> = linspace(above_zero(from, to), to, points)
+        .into_par_iter()
+        .map(|u| (u, negatives(u)))
+        .collect();
     let mut out = Vec::new();
     let mut failed = Vec::new();
     let mut prev: Option<(f64, usize)> = None;
-    for u in linspace(above_zero(from, to), to, points) {
-        match negatives(u) {
+    for (u, count) in scan {
+        match count {
             Ok(now) => {
                 if let Some((a, before)) = prev {
                     if now > before {
