@@ -243,7 +243,10 @@ pub fn iterate(
 ) -> Result<Vec<Root>, AnalysisError> {
     let modes = start.shapes.len();
     let targets: Vec<Candidate> = (0..modes).map(|j| start.target(j, hint)).collect();
-    let held_at_hint = |j: usize| hint.is_some_and(|h| h.get(j).is_some_and(Option::is_some));
+    // Whether mode j had a root at the hinted (previous) point; None without one.
+    let had_root = |j: usize| hint.and_then(|h| h.get(j)).map(Option::is_some);
+    let held_at_hint = |j: usize| had_root(j) == Some(true);
+    let was_lost = |j: usize| had_root(j) == Some(false);
     let any_held = (0..modes).any(held_at_hint);
     // After the first point every mode goes by Newton steps first: a mode
     // from its root at the hinted point, a mode lost there from its natural
@@ -278,7 +281,6 @@ pub fn iterate(
     // The modes left to full solves, each from its target: a mode lost at the
     // previous point (overdamped, say) gets a short retry from its natural
     // mode. Modes are independent, so they run in parallel.
-    let was_lost = |j: usize| hint.is_some_and(|h| h.get(j).is_some_and(Option::is_none));
     let full: Vec<Result<Option<(Root, usize)>, AnalysisError>> = (0..modes)
         .into_par_iter()
         .map(|j| {
