@@ -76,6 +76,7 @@ fn methods(c: &mut Criterion) {
         ("goland.toml", Method::PittPetersP),
         ("goland.toml", Method::PetersHeP),
         ("couch.toml", Method::LoewyK),
+        ("couch.toml", Method::TheodorsenK),
         ("couch.toml", Method::TheodorsenPk),
         ("couch.toml", Method::WagnerP),
         ("couch.toml", Method::PittPetersP),
