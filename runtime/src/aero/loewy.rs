@@ -142,6 +142,96 @@ impl WakePhase {
         let den = (kh1 + i * kh0) * d + 2.0 * c64::new(kj1, kj0);
         cdiv(num, den)
     }
+
+    /// The derivatives of [`loewy`]`(k, h, m)` at this phase's `m` (see [`loewy_slope`]).
+    pub fn deficiency_slope(&self, k: f64, h: f64) -> LoewySlope {
+        let m = self.m;
+        let nan = LoewySlope {
+            k: nan_c64(),
+            h: nan_c64(),
+            m: nan_c64(),
+        };
+        if !k.is_finite() || !m.is_finite() || h.is_nan() || h < 0.0 {
+            return nan;
+        }
+        if k < 0.0 {
+            // C(k, h, m) = conj C(−k, h, −m).
+            let s = WakePhase::new(-m).deficiency_slope(-k, h);
+            return LoewySlope {
+                k: -s.k.conj(),
+                h: s.h.conj(),
+                m: -s.m.conj(),
+            };
+        }
+        let zero = c64::new(0.0, 0.0);
+        if k == 0.0 {
+            // The k → 0 limit: h/(h + π) at integer m (where it jumps in m), 1 otherwise.
+            let pi = std::f64::consts::PI;
+            let (h_slope, m_slope) = match (h == f64::INFINITY, self.in_phase) {
+                (false, true) => (c64::new(pi / ((h + pi) * (h + pi)), 0.0), nan_c64()),
+                _ => (zero, zero),
+            };
+            return LoewySlope {
+                k: nan_c64(),
+                h: h_slope,
+                m: m_slope,
+            };
+        }
+        if k < SMALL_K {
+            return nan;
+        }
+        let i = c64::i();
+        let two_pi_i = c64::new(0.0, 2.0 * std::f64::consts::PI);
+        let kh = k * h;
+        let (kh0, kh1, kj0, kj1) = scaled_bessel(k);
+        // C = X1/(X1 + iX0) with X = kH·D + 2kJ (or kH + 2kJ·W) has the form of
+        // Theodorsen's C in X, so at fixed D (or W), by H0' = −H1 and
+        // H1' = H0 − H1/k (the same for J), ∂C/∂k = i(X0² + X1² − X0X1/k)/(X1 + iX0)².
+        let bessel = |x0: c64, x1: c64| {
+            let den = x1 + i * x0;
+            (i * (x0 * x0 + x1 * x1 - x0 * x1 / k) / (den * den), den)
+        };
+        // C is a Möbius map of W (or D = 1/W) whose determinant is, by the
+        // Wronskian J1 Y0 − J0 Y1 = 2/(πk), 4/(πk) (or −4/(πk)): with the
+        // scaled denominator X1 + iX0, dC/dW = 4k/(π(X1 + iX0)²).
+        let mobius = |den: c64| 4.0 * k / (std::f64::consts::PI * den * den);
+        if h == f64::INFINITY || kh > W_FORM_KH {
+            let e = (-kh).exp();
+            if e == 0.0 {
+                // W = 0: Theodorsen's C(k), which h and m no longer move.
+                let (k_slope, _) = bessel(kh0, kh1);
+                return LoewySlope {
+                    k: k_slope,
+                    h: zero,
+                    m: zero,
+                };
+            }
+            let emz = c64::new(e * self.rotation.re, e * self.rotation.im);
+            let w = emz / (1.0 - emz);
+            let (k_slope, den) = bessel(kh0 + 2.0 * kj0 * w, kh1 + 2.0 * kj1 * w);
+            // dW/dz = −e^z W² = −W(1 + W), z = kh + i2πm.
+            let dz = -mobius(den) * w * (1.0 + w);
+            return LoewySlope {
+                k: k_slope + dz * h,
+                h: dz * k,
+                m: dz * two_pi_i,
+            };
+        }
+        let d = if kh == 0.0 {
+            self.d_at_zero
+        } else {
+            self.wake_denominator(kh)
+        };
+        let (k_slope, den) = bessel(kh0 * d + 2.0 * kj0, kh1 * d + 2.0 * kj1);
+        // dC/dD = −4k/(π(X1 + iX0)²), dD/dz = e^z.
+        let ez = c64::new(kh.exp() * self.cos, kh.exp() * self.sin);
+        let dz = -mobius(den) * ez;
+        LoewySlope {
+            k: k_slope + dz * h,
+            h: dz * k,
+            m: dz * two_pi_i,
+        }
+    }
 }
 
 /// The scaled Bessel/Hankel values `(k H0⁽²⁾, k H1⁽²⁾, k J0, k J1)` at `k > 0`.
@@ -213,6 +303,53 @@ pub fn loewy_resonance(k: f64, h: f64, m: f64) -> Option<f64> {
 /// The result is finite for every other input.
 pub fn loewy(k: f64, h: f64, m: f64) -> c64 {
     WakePhase::new(m).deficiency(k, h)
+}
+
+/// The partial derivatives of Loewy's `C(k, h, m)` at one point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LoewySlope {
+    /// ∂C/∂k.
+    pub k: c64,
+    /// ∂C/∂h.
+    pub h: c64,
+    /// ∂C/∂m.
+    pub m: c64,
+}
+
+impl LoewySlope {
+    /// dC = ∂C/∂k dk + ∂C/∂h dh + ∂C/∂m dm; an increment of 0 adds nothing,
+    /// also where its derivative is undefined (∂C/∂k at k = 0).
+    pub fn along(&self, dk: f64, dh: f64, dm: f64) -> c64 {
+        [(self.k, dk), (self.h, dh), (self.m, dm)]
+            .into_iter()
+            .filter(|&(_, d)| d != 0.0)
+            .fold(c64::new(0.0, 0.0), |sum, (slope, d)| sum + slope * d)
+    }
+}
+
+/// The derivatives ∂C/∂k, ∂C/∂h, ∂C/∂m of Loewy's `C(k, h, m)` (eqs. 2-9,
+/// 2-10) in closed form, in the same forms as [`loewy`] evaluates `C`.
+///
+/// With `z = kh + i2πm`, `W = 1/(e^z − 1)`, `dW/dz = −e^z W²`,
+/// `∂z/∂k = h`, `∂z/∂h = k`, `∂z/∂m = 2πi`, and the Bessel parts by
+/// `J0' = −J1`, `J1' = J0 − J1/k` (the same for `Y`, hence `H`):
+/// * `C` is a Möbius map of `D = e^z − 1`,
+///   `C = X1/(X1 + iX0)`, `X = H D + 2J`, with
+///   `dC/dD = −4/(πk (X1 + iX0)²)` (the Wronskian `J1 Y0 − J0 Y1 = 2/(πk)`),
+///   and at fixed `D`, `∂C/∂k = i(X0² + X1² − X0X1/k)/(X1 + iX0)²`
+///   (Theodorsen's derivative with `H` replaced by `X`); for `kh > 1`
+///   the same in `W` (`X = H + 2JW`, `dC/dW = 4/(πk (X1 + iX0)²)`), so
+///   nothing overflows; near resonance (`D → 0`) the derivatives stay finite
+///   and grow like 1/k.
+/// * `h = +∞` (or `e^{−kh}` underflowing): Theodorsen's derivative in `k`,
+///   0 in `h` and `m`.
+/// * `k = 0`: the slopes of the `k → 0` limit in `h` (`π/(h + π)²` at
+///   integer `m`, else 0) and in `m` (0 at non-integer `m`, NaN at integer
+///   `m`, where the limit jumps); `∂C/∂k` is NaN (it is logarithmically
+///   infinite). `0 < k < 1e-12` and the inputs [`loewy`] refuses: NaN.
+/// * `k < 0`: from `C(k, h, m) = conj C(−k, h, −m)`.
+pub fn loewy_slope(k: f64, h: f64, m: f64) -> LoewySlope {
+    WakePhase::new(m).deficiency_slope(k, h)
 }
 
 /// Dimensionless wake spacing `h = 2π U_inflow / (Ω b Q)` (thesis eq. 2-10).
@@ -417,6 +554,94 @@ mod tests {
         assert!((a - b).norm() < 1e-12);
         // Real-signal symmetry.
         assert_eq!(loewy(-0.4, 0.7, 0.3), loewy(0.4, 0.7, -0.3).conj());
+    }
+
+    /// A five-point central difference (error O(δ⁴)) of `f` at `x`.
+    fn five_point(f: impl Fn(f64) -> c64, x: f64, delta: f64) -> c64 {
+        (f(x - 2.0 * delta) - 8.0 * f(x - delta) + 8.0 * f(x + delta) - f(x + 2.0 * delta))
+            / (12.0 * delta)
+    }
+
+    /// A five-point one-sided (forward) difference (error O(δ⁴)) of `f` at `x`.
+    fn forward_five_point(f: impl Fn(f64) -> c64, x: f64, delta: f64) -> c64 {
+        let f = |j: f64| f(x + j * delta);
+        (-25.0 * f(0.0) + 48.0 * f(1.0) - 36.0 * f(2.0) + 16.0 * f(3.0) - 3.0 * f(4.0))
+            / (12.0 * delta)
+    }
+
+    /// ∂C/∂k, ∂C/∂h and ∂C/∂m of `loewy_slope` equal five-point central
+    /// differences of `loewy` itself to 1e-7 relative to max(|∂C|, 1e-4 |C|/s)
+    /// with s the variable's scale below (slopes near 0, as ∂C/∂h and ∂C/∂m
+    /// falling like e^{−kh}, are held to the differences' round-off,
+    /// ~1e-11 |C|/s): over small k (1e-4), large kh (up to 480,
+    /// both forms of W and the switch at kh = 1), m near an integer (1e-6,
+    /// 2 ± 1e-4, 0.999), exact resonance (h = 0 at integer m) and negative k.
+    /// The steps follow each variable's scale: δk = 1e-4 k, δm = 1e-4 s and
+    /// δh = 1e-4 s/k with s = min(1, max(k, |D|)) (near resonance, D → 0, C
+    /// turns on the scale |D| ~ πk; far from it on e^{−kh}), one-sided in h
+    /// where h < 2δh.
+    #[test]
+    fn slope_matches_central_differences() {
+        let ks = [1e-4, 0.01, 0.1, 0.4, 1.0, 3.0, 12.0, -0.3];
+        let hs = [0.0, 1e-3, 0.05, 0.3, 1.0, 1.5, 4.0, 10.0, 40.0];
+        let ms = [0.0, 1e-6, 0.25, 0.5, 0.999, 2.0 + 1e-4, 2.0 - 1e-4, -0.7, 11.49];
+        for &k in &ks {
+            for &h in &hs {
+                for &m in &ms {
+                    let s = loewy_slope(k, h, m);
+                    let c = loewy(k, h, m).norm();
+                    let dk = 1e-4 * k.abs();
+                    let near = loewy_resonance(k, h, m).unwrap();
+                    let dm = 1e-4 * k.abs().max(near).min(1.0);
+                    let mut checks = vec![
+                        ("k", s.k, five_point(|x| loewy(x, h, m), k, dk), k.abs()),
+                        ("m", s.m, five_point(|x| loewy(k, h, x), m, dm), 1.0),
+                    ];
+                    if h > 0.0 {
+                        let scale = k.abs().max(near).min(1.0) / k.abs();
+                        let dh = 1e-4 * scale;
+                        let f = |x| loewy(k, x, m);
+                        let fd = if h > 2.0 * dh {
+                            five_point(f, h, dh)
+                        } else {
+                            forward_five_point(f, h, dh)
+                        };
+                        checks.push(("h", s.h, fd, scale));
+                    }
+                    for (name, exact, fd, scale) in checks {
+                        let e = (exact - fd).norm();
+                        let bound = 1e-7 * exact.norm().max(1e-4 * c / scale);
+                        assert!(
+                            e <= bound,
+                            "∂C/∂{name} at ({k}, {h}, {m}): {exact} vs {fd} ({e:e} > {bound:e})"
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    /// The limits: h = ∞ is Theodorsen's derivative; k = 0 gives the slope
+    /// of h/(h + π) at integer m and 0 elsewhere; zero increments add
+    /// nothing even where a derivative is undefined.
+    #[test]
+    fn slope_limits() {
+        use crate::aero::theodorsen::theodorsen_derivative;
+        for &k in &[1e-3, 0.1, 1.0, 5.0] {
+            let s = loewy_slope(k, f64::INFINITY, 0.3);
+            let t = theodorsen_derivative(k);
+            assert!((s.k - t).norm() <= 1e-12 * t.norm(), "{k}: {} vs {t}", s.k);
+            assert_eq!((s.h, s.m), (c64::new(0.0, 0.0), c64::new(0.0, 0.0)));
+        }
+        let h = 2.0;
+        let s = loewy_slope(0.0, h, 3.0);
+        assert!((s.h.re - PI / (h + PI).powi(2)).abs() < 1e-15 && s.h.im == 0.0);
+        assert!(s.k.re.is_nan() && s.m.re.is_nan());
+        assert_eq!(s.along(0.0, 1.0, 0.0), s.h);
+        let s = loewy_slope(0.0, h, 0.4);
+        assert_eq!(s.along(0.0, 1.0, 1.0), c64::new(0.0, 0.0));
+        assert!(loewy_slope(1e-13, 1.0, 0.2).k.re.is_nan());
+        assert!(loewy_slope(0.1, -1.0, 0.2).h.re.is_nan());
     }
 
     #[test]
