@@ -573,11 +573,11 @@ mod tests {
     /// differences of `loewy` itself to 1e-7 relative to max(|∂C|, 1e-4 |C|/s)
     /// with s the variable's scale below (slopes near 0, as ∂C/∂h and ∂C/∂m
     /// falling like e^{−kh}, are held to the differences' round-off,
-    /// ~1e-11 |C|/s): over small k (1e-4), large kh (up to 480,
+    /// ~1e-12 |C|/s): over small k (1e-4), large kh (up to 480,
     /// both forms of W and the switch at kh = 1), m near an integer (1e-6,
     /// 2 ± 1e-4, 0.999), exact resonance (h = 0 at integer m) and negative k.
-    /// The steps follow each variable's scale: δk = 1e-4 k, δm = 1e-4 s and
-    /// δh = 1e-4 s/k with s = min(1, max(k, |D|)) (near resonance, D → 0, C
+    /// The steps follow each variable's scale: δk = 1e-3 k, δm = 1e-3 s and
+    /// δh = 1e-3 s/k with s = min(1, max(k, |D|)) (near resonance, D → 0, C
     /// turns on the scale |D| ~ πk; far from it on e^{−kh}), one-sided in h
     /// where h < 2δh.
     #[test]
@@ -590,16 +590,16 @@ mod tests {
                 for &m in &ms {
                     let s = loewy_slope(k, h, m);
                     let c = loewy(k, h, m).norm();
-                    let dk = 1e-4 * k.abs();
+                    let dk = 1e-3 * k.abs();
                     let near = loewy_resonance(k, h, m).unwrap();
-                    let dm = 1e-4 * k.abs().max(near).min(1.0);
+                    let dm = 1e-3 * k.abs().max(near).min(1.0);
                     let mut checks = vec![
                         ("k", s.k, five_point(|x| loewy(x, h, m), k, dk), k.abs()),
                         ("m", s.m, five_point(|x| loewy(k, h, x), m, dm), 1.0),
                     ];
                     if h > 0.0 {
                         let scale = k.abs().max(near).min(1.0) / k.abs();
-                        let dh = 1e-4 * scale;
+                        let dh = 1e-3 * scale;
                         let f = |x| loewy(k, x, m);
                         let fd = if h > 2.0 * dh {
                             five_point(f, h, dh)
