@@ -2,7 +2,7 @@
 //! (eq. 2-8) or Loewy's returning-wake C(k, h, m) (eqs. 2-9, 2-10).
 
 use super::loewy::{self, WakePhase};
-use super::theodorsen::theodorsen;
+use super::theodorsen::{theodorsen, theodorsen_derivative};
 use crate::section::Section;
 use faer::c64;
 use std::f64::consts::PI;
@@ -33,6 +33,25 @@ impl Deficiency {
     /// m of eq. 2-10: fixed, or ω/(QΩ).
     pub fn frequency_ratio(fixed: Option<f64>, omega: f64, rotor_speed: f64, blades: u32) -> f64 {
         fixed.unwrap_or_else(|| loewy::frequency_ratio(omega, rotor_speed, blades))
+    }
+
+    /// dm of eq. 2-10 for increments dω, dΩ: d(ω/(QΩ)) = (dω − ω dΩ/Ω)/(QΩ),
+    /// 0 where m is held fixed (and for Theodorsen's C, which has no m).
+    pub fn frequency_ratio_increment(
+        &self,
+        omega: f64,
+        rotor_speed: f64,
+        d_omega: f64,
+        d_rotor_speed: f64,
+    ) -> f64 {
+        match *self {
+            Deficiency::Loewy {
+                blades,
+                frequency_ratio: None,
+                ..
+            } => (d_omega - omega * d_rotor_speed / rotor_speed) / (f64::from(blades) * rotor_speed),
+            _ => 0.0,
+        }
     }
 
     /// The deficiency of one harmonic motion (ω, Ω): what depends on neither
@@ -88,6 +107,29 @@ impl MotionDeficiency {
                 k,
                 Deficiency::wake_spacing(inflow_ratio, radius, section.half_chord(), blades),
             ),
+        }
+    }
+
+    /// dC at local reduced frequency k on a section for the increments dk,
+    /// db of the section's half chord and dm (see
+    /// [`Deficiency::frequency_ratio_increment`]): Theodorsen's dC/dk dk, or
+    /// Loewy's ∂C/∂k dk + ∂C/∂h dh + ∂C/∂m dm with dh = −h db/b, since
+    /// h = 2πλR/(bQ) ([`loewy::loewy_slope`]).
+    pub fn increment(&self, k: f64, section: &Section, dk: f64, db: f64, dm: f64) -> c64 {
+        match *self {
+            MotionDeficiency::Theodorsen if dk == 0.0 => c64::new(0.0, 0.0),
+            MotionDeficiency::Theodorsen => theodorsen_derivative(k) * dk,
+            MotionDeficiency::Loewy {
+                inflow_ratio,
+                radius,
+                blades,
+                phase,
+            } => {
+                let b = section.half_chord();
+                let h = Deficiency::wake_spacing(inflow_ratio, radius, b, blades);
+                let dh = if db == 0.0 { 0.0 } else { -h * db / b };
+                phase.deficiency_slope(k, h).along(dk, dh, dm)
+            }
         }
     }
 }

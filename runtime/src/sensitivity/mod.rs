@@ -26,11 +26,12 @@ mod scalar;
 
 pub use parameter::{Parameter, Property};
 
+use crate::aero::deficiency::Deficiency;
 use crate::aero::dynamic_inflow::{InflowKind, InflowTheory};
 use crate::aero::finite_state::{SectionStates, DEGREES};
 use crate::aero::section_blocks::{self, SectionInput};
 use crate::aero::{peters_2d, wagner, StateSpace, Theory};
-use crate::case::{Case, FlutterSettings, Method, SweepVariable, TheorySettings};
+use crate::case::{Case, FlutterSettings, Kind, Method, SweepVariable, TheorySettings};
 use crate::error::{AnalysisError, Error, InputError};
 use crate::flutter::{self, FlutterAnalysis};
 use crate::model::Model;
@@ -152,6 +153,25 @@ pub fn analyse(case: &Case) -> Result<SensitivityAnalysis, Error> {
         ))
         .into());
     };
+    if let Some(jump) = analysis
+        .trace
+        .jumps
+        .iter()
+        .find(|j| j.mode == first.mode && j.parameter == first.speed)
+    {
+        let caveat = problem
+            .caveat(first.speed, first.frequency)
+            .map(|c| format!(" ({c})"))
+            .unwrap_or_default();
+        return Err(AnalysisError(format!(
+            "at the flutter point, {}, the damping of mode {} jumps from {:.4} to {:.4} instead of crossing zero: the iteration has two solutions there{caveat}, so the flutter point does not move smoothly with the properties and its sensitivities are not defined",
+            problem.schedule.describe(first.speed),
+            jump.mode,
+            jump.damping[0],
+            jump.damping[1]
+        ))
+        .into());
+    }
     let parameters = Parameter::all(case);
     let method = Linearisation::new(&problem, &states);
     let point = method.point(&first, &parameters)?;
@@ -229,15 +249,16 @@ enum Support {
     StateSpace(SectionStates),
     /// The p method on a dynamic-inflow model, with its steady inflow ratio λ.
     Inflow(InflowKind, f64),
-    /// The p-k (or k) method with Theodorsen's strip theory.
-    Harmonic,
+    /// The p-k (or k) method with strip theory and its lift deficiency
+    /// (Theodorsen's, or Loewy's for loewy-k).
+    Harmonic(Deficiency),
 }
 
 /// What the sensitivities support: the finite-state theories (p method) on
 /// the full model, over any sweep variable (the blocks' derivatives along
 /// the speed field, [`scalar`]); the dynamic-inflow theories (p method)
-/// likewise ([`inflow`]); theodorsen-pk and theodorsen-k
-/// on wings and blades; no structural damping. Bad input otherwise.
+/// likewise ([`inflow`]); theodorsen-pk and theodorsen-k on wings and
+/// blades, and loewy-k (hover); no structural damping. Bad input otherwise.
 fn supported(case: &Case, settings: &FlutterSettings) -> Result<Support, InputError> {
     let refuse = |key: &str, why: String| InputError::new(&case.file, Some(key), None, why);
     let support = match settings.theory {
@@ -256,19 +277,25 @@ fn supported(case: &Case, settings: &FlutterSettings) -> Result<Support, InputEr
         } => Support::Inflow(InflowKind::PetersHe(states), inflow_ratio),
         // The k method's flutter point (g = 0) is the p-k method's: both are
         // the zero of the same harmonic flutter determinant.
-        TheorySettings::Theodorsen
-            if matches!(settings.method, Method::TheodorsenPk | Method::TheodorsenK) =>
-        {
-            Support::Harmonic
-        }
-        _ => {
-            return Err(refuse(
-                "analysis.method",
-                format!(
-                    "sensitivities are implemented for wagner-p, peters-2d-p, pitt-peters-p, peters-he-p, theodorsen-pk and theodorsen-k, not yet for {}",
-                    settings.method.name()
-                ),
-            ))
+        TheorySettings::Theodorsen => Support::Harmonic(Deficiency::Theodorsen),
+        // The modified k method's g = 0 point is likewise that determinant's
+        // zero, with Loewy's C(k, h, m) in the strip loads.
+        TheorySettings::Loewy {
+            inflow_ratio,
+            frequency_ratio,
+        } => {
+            let Kind::Rotor { blades, .. } = case.kind else {
+                return Err(refuse(
+                    "analysis.method",
+                    "loewy-k applies to a rotor".into(),
+                ));
+            };
+            Support::Harmonic(Deficiency::Loewy {
+                inflow_ratio,
+                radius: case.span.tip,
+                blades,
+                frequency_ratio,
+            })
         }
     };
     if case.expansion.modes.is_some() {
@@ -315,7 +342,9 @@ impl<'p, 'a> Linearisation<'p, 'a> {
                 *kind,
                 *ratio,
             )))),
-            Support::Harmonic => Linearisation::Pk(PkDifferentiator::new(problem)),
+            Support::Harmonic(deficiency) => {
+                Linearisation::Pk(PkDifferentiator::new(problem, *deficiency))
+            }
         }
     }
 

@@ -155,7 +155,8 @@ impl Parameter {
 
     /// Every parameter of a case: each property of each segment, then the
     /// scalar keys that apply: the air density; a rotor's forward speed
-    /// where the sweep is over rotor speed, its rotor speed where the sweep
+    /// where the sweep is over rotor speed (not for loewy-k, a hover theory
+    /// that refuses any forward speed), its rotor speed where the sweep
     /// is over forward speed; wagner-p's aspect ratio where the case gives one.
     pub fn all(case: &Case) -> Vec<Parameter> {
         let mut out: Vec<Parameter> = (0..case.span.segments.len())
@@ -168,7 +169,9 @@ impl Parameter {
         out.push(Parameter::AirDensity);
         let rotor = matches!(case.kind, Kind::Rotor { .. });
         match case.sweep.map(|s| s.variable) {
-            Some(SweepVariable::RotorSpeed) if rotor => out.push(Parameter::ForwardSpeed),
+            Some(SweepVariable::RotorSpeed) if rotor && case.analysis.method != Method::LoewyK => {
+                out.push(Parameter::ForwardSpeed)
+            }
             Some(SweepVariable::ForwardSpeed) if rotor => out.push(Parameter::RotorSpeed),
             _ => {}
         }

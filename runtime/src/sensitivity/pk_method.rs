@@ -30,7 +30,7 @@ use super::{Parameter, Property, FORWARD_SPEED, ROTOR_SPEED};
 use crate::aero::strip::{
     force_of_coefficients, force_of_node_coefficients, section_coefficients_dual, Dual,
 };
-use crate::aero::theodorsen::{theodorsen, theodorsen_derivative};
+use crate::aero::deficiency::Deficiency;
 use crate::case::{Kind, SweepVariable};
 use crate::error::AnalysisError;
 use crate::linalg;
@@ -71,12 +71,14 @@ struct BladeNodes {
 
 pub(super) struct PkDifferentiator<'p, 'a> {
     problem: &'p FlutterProblem<'a>,
+    /// The strip theory's lift deficiency, as the problem's theory has it.
+    deficiency: Deficiency,
     /// A blade's nodes; a wing's loads are the exact kernels.
     blade: Option<BladeNodes>,
 }
 
 impl<'p, 'a> PkDifferentiator<'p, 'a> {
-    pub fn new(problem: &'p FlutterProblem<'a>) -> Self {
+    pub fn new(problem: &'p FlutterProblem<'a>, deficiency: Deficiency) -> Self {
         let model = problem.model;
         let span = &model.case.span;
         let blade = matches!(model.case.kind, Kind::Rotor { .. }).then(|| {
@@ -96,7 +98,11 @@ impl<'p, 'a> PkDifferentiator<'p, 'a> {
                 segments,
             }
         });
-        PkDifferentiator { problem, blade }
+        PkDifferentiator {
+            problem,
+            deficiency,
+            blade,
+        }
     }
 }
 
@@ -129,15 +135,32 @@ impl PkDifferentiator<'_, '_> {
     }
 
     /// ∂F/∂(seed) at (ω, U): the section coefficients differentiated forward
-    /// (with dC/dk · dk, k = bω/U) in the wing's kernels or in the blade's
+    /// (with dC · dk, k = bω/U, and for Loewy's C(k, h, m) also along
+    /// h = 2πλR/(bQ) and m = ω/(QΩ)) in the wing's kernels or in the blade's
     /// quadrature, where k(r) = bω/U(r) varies along the span and a
-    /// segment's property moves the nodes of that segment alone.
+    /// segment's property moves the nodes of that segment alone. C and its
+    /// increment are those of `aero::strip::rotor_force` at a node
+    /// (`MotionDeficiency::eval`, `MotionDeficiency::increment`).
     fn force_derivative(&self, omega: f64, speed: f64, seed: Seed) -> Mat<c64> {
         let model = self.problem.model;
         let rho = model.case.air_density;
         let at = self.problem.operating(speed);
         let one = |hit: bool| if hit { 1.0 } else { 0.0 };
         let d_w = one(seed == Seed::Frequency);
+        let along = match seed {
+            Seed::Speeds(d) => d,
+            _ => Direction {
+                rotor_speed: 0.0,
+                forward_speed: 0.0,
+            },
+        };
+        let motion = self.deficiency.at(omega, at.rotor_speed);
+        let d_m = self.deficiency.frequency_ratio_increment(
+            omega,
+            at.rotor_speed,
+            d_w,
+            along.rotor_speed,
+        );
         // The coefficients' derivatives at a section of segment s in a local
         // stream u that moves by d_u per unit seed.
         let station = |s: Option<usize>, section: &Section, u: f64, d_u: f64| -> [c64; 4] {
@@ -150,12 +173,8 @@ impl PkDifferentiator<'_, '_> {
                 let k = b * omega / u;
                 let dk = d_b * omega / u + b * d_w / u - b * omega * d_u / (u * u);
                 let c = Dual {
-                    v: theodorsen(k),
-                    d: if dk == 0.0 {
-                        c64::new(0.0, 0.0)
-                    } else {
-                        theodorsen_derivative(k) * dk
-                    },
+                    v: motion.eval(k, section),
+                    d: motion.increment(k, section, dk, d_b, d_m),
                 };
                 (c, u, d_u)
             } else {
@@ -170,13 +189,6 @@ impl PkDifferentiator<'_, '_> {
                 c,
             );
             [d[0].d, d[1].d, d[2].d, d[3].d]
-        };
-        let along = match seed {
-            Seed::Speeds(d) => d,
-            _ => Direction {
-                rotor_speed: 0.0,
-                forward_speed: 0.0,
-            },
         };
         match &self.blade {
             None => {
@@ -265,6 +277,13 @@ impl PkDifferentiator<'_, '_> {
             let dw = (-mu.re * au.im + mu.im * au.re) / det;
             let du = (-aw.re * mu.im + aw.im * mu.re) / det;
             let small = du.abs() <= 1e-13 * speed && dw.abs() <= 1e-13 * omega;
+            let near = du.abs() <= 1e-9 * speed && dw.abs() <= 1e-9 * omega;
+            if iteration == 7 && !near {
+                return Err(AnalysisError(format!(
+                    "Newton's method on the p-k flutter determinant does not converge from the flutter point at {} (last step {du:.2e} in the sweep variable, {dw:.2e} rad/s): its sensitivities are undefined",
+                    self.problem.schedule.describe(point.speed)
+                )));
+            }
             if small || iteration == 7 {
                 return Ok(PkPoint {
                     speed,
