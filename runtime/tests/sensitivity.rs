@@ -273,6 +273,121 @@ fn goland_theodorsen_k_matches_central_differences_and_scaling() {
     scaling_laws(&s);
 }
 
+/// loewy-k on the Couch blade in hover (Table 5.6: m = 0.25 held fixed,
+/// λ = 0 so h = 0), swept over Ω: the modified k method's g = 0 point is the
+/// zero of the harmonic determinant with Loewy's C(k, h, m) in the strip
+/// loads, so every sensitivity (C moving with k(r) = bω/(Ωr)) is checked
+/// against central differences of two full modified-k analyses, with the
+/// scaling laws (k, h and m are invariant under them). The sweep is narrowed
+/// about the flutter point (212.6 rpm; refined to 1e-13 whatever the step)
+/// for the 2 × 156 flutter analyses, and widened past the divergence point
+/// (276.4 rpm) for the divergence slopes.
+#[test]
+fn couch_loewy_k_matches_central_differences_and_scaling() {
+    let c = shipped(
+        "couch.toml",
+        &["sweep.from=205.0", "sweep.to=225.0", "sweep.points=3"],
+    );
+    let s = check_all(&c);
+    assert_eq!(s.method.name(), "loewy-k");
+    assert!(s.divergence.is_none());
+    // A hover theory: the forward speed is not a parameter.
+    assert!(s
+        .flutter
+        .iter()
+        .all(|e| e.parameter != Parameter::ForwardSpeed));
+    scaling_laws(&s);
+    let c = shipped(
+        "couch.toml",
+        &["sweep.from=200.0", "sweep.to=280.0", "sweep.points=5"],
+    );
+    let s = sensitivity::analyse(&c).expect("the sensitivities");
+    assert!(s.divergence.is_some());
+    check_divergence(&c, &s);
+    scaling_laws(&s);
+}
+
+/// loewy-k on the NREL 5 MW blade in hover (λ = 0, m = ω/(QΩ) free, so C
+/// moves with m along ω and Ω): the ten largest sensitivities and the air
+/// density against central differences, and the scaling laws. The sweep is
+/// narrowed about the flutter point (14.9 rpm; a full analysis costs 5 s).
+#[test]
+fn nrel_loewy_k_matches_central_differences_and_scaling() {
+    let c = shipped(
+        "nrel-5mw.toml",
+        &[
+            "analysis.method=\"loewy-k\"",
+            "sweep.from=12.0",
+            "sweep.to=18.0",
+            "sweep.points=7",
+        ],
+    );
+    let s = sensitivity::analyse(&c).expect("the sensitivities");
+    scaling_laws(&s);
+    check_some(&c, &s, &[Parameter::AirDensity], 10);
+}
+
+/// loewy-k on the NREL 5 MW blade with a steady inflow λ = 0.05: the wake
+/// spacing h = 2πλR/(bQ) is finite and moves with each segment's chord
+/// (dh = −h db/b), and m = ω/(QΩ) with ω and Ω; the flutter point (25.7 rpm)
+/// is a hump. The six largest sensitivities (chords among them) and the air
+/// density against central differences, and the scaling laws.
+#[test]
+fn nrel_loewy_k_with_inflow_matches_central_differences_and_scaling() {
+    let c = shipped(
+        "nrel-5mw.toml",
+        &[
+            "analysis.method=\"loewy-k\"",
+            "analysis.inflow_ratio=0.05",
+            "sweep.from=24.0",
+            "sweep.to=28.0",
+            "sweep.points=5",
+        ],
+    );
+    let s = sensitivity::analyse(&c).expect("the sensitivities");
+    assert!(s.flutter[..6].iter().any(|e| matches!(
+        e.parameter,
+        Parameter::Section {
+            property: Property::Chord,
+            ..
+        }
+    )));
+    scaling_laws(&s);
+    check_some(&c, &s, &[Parameter::AirDensity], 6);
+}
+
+/// Where the first flutter point is a jump of the damping across zero (the
+/// modified k iteration has two solutions there: NREL 5 MW, loewy-k,
+/// λ = 0.05, whose coarse sweep finds first the jump at 27.1 rpm), the
+/// flutter point is not a smooth function of the properties: the
+/// sensitivities are refused with the reason, not printed.
+#[test]
+fn a_jump_of_the_damping_has_no_sensitivities() {
+    let c = shipped(
+        "nrel-5mw.toml",
+        &[
+            "analysis.method=\"loewy-k\"",
+            "analysis.inflow_ratio=0.05",
+            "sweep.from=24.0",
+            "sweep.to=35.0",
+            "sweep.points=6",
+        ],
+    );
+    let a = aeroflutter::flutter::analyse(&c).expect("an analysis");
+    let first = a.flutter.first().expect("a flutter point");
+    assert!(a
+        .trace
+        .jumps
+        .iter()
+        .any(|j| j.mode == first.mode && j.parameter == first.speed));
+    let e = sensitivity::analyse(&c).expect_err("no sensitivities at a jump");
+    let e = e.to_string();
+    assert!(
+        e.contains("jumps") && e.contains("not defined"),
+        "{e}"
+    );
+}
+
 /// pitt-peters-p on the Goland wing (V_ref = U, the fixed wing's flow):
 /// every sensitivity against central differences, and the scaling laws.
 #[test]
@@ -649,6 +764,10 @@ fn random_case(rotor: bool, method: &str, sections: &[[f64; 7]]) -> Option<Case>
         );
     }
     text += &format!("[expansion]\nbasis = \"legendre\"\nbending_terms = 6\ntorsion_terms = 6\n[analysis]\nmethod = \"{method}\"\n");
+    if method == "loewy-k" {
+        // A steady inflow: Loewy's wake spacing h is finite and moves with the chord.
+        text += "inflow_ratio = 0.02\n";
+    }
     text += if rotor {
         "[sweep]\nvariable = \"rotor_speed\"\nfrom = 100.0\nto = 1500.0\npoints = 57\n"
     } else {
@@ -744,14 +863,20 @@ fn random_blades_theodorsen_pk_match_central_differences() {
     random_structures(true, "theodorsen-pk", 2);
 }
 
+/// loewy-k (with λ = 0.02 and m = ω/(QΩ) free: see `random_case`).
+#[test]
+fn random_blades_loewy_k_match_central_differences() {
+    random_structures(true, "loewy-k", 2);
+}
+
 #[test]
 fn random_blades_match_central_differences() {
     random_structures(true, "wagner-p", 6);
 }
 
 /// The command prints the table, and with --json every parameter, sorted
-/// by |θ/U·dU/dθ|; --plot writes the span plot; a method it does not
-/// support (loewy-k) is bad input (exit 2) naming the key.
+/// by |θ/U·dU/dθ|; --plot writes the span plot; what it does not support
+/// (structural damping) is bad input (exit 2) naming the key.
 #[test]
 fn the_command_reports_and_refuses() {
     let dir = std::env::temp_dir().join(format!("aeroflutter-sens-{}", std::process::id()));
@@ -782,7 +907,12 @@ fn the_command_reports_and_refuses() {
     let couch = common::case("couch.toml");
     let e = common::exits(
         2,
-        &["sensitivity", common::s(&couch), "--method", "loewy-k"],
+        &[
+            "sensitivity",
+            common::s(&couch),
+            "--set",
+            "structure.damping=0.02",
+        ],
     );
-    assert!(e.contains("--method"), "{e}");
+    assert!(e.contains("structure.damping"), "{e}");
 }
