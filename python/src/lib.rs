@@ -291,7 +291,7 @@ fn first_error<T>(
     case.error(py, e, options)
 }
 
-/// The flutter sensitivities of a case (every method but loewy-k):
+/// The flutter sensitivities of a case (every method):
 /// dU_F/dθ of every section property of every segment or station and of the
 /// scalar keys, exact, at the first flutter point (and the divergence
 /// point where the sweep has one).

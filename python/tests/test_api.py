@@ -184,10 +184,11 @@ def test_sensitivities_equal_the_cli(tmp_path):
     s.plot(tmp_path / "py.svg")
     run_cli("sensitivity", str(GOLAND), "--method", "wagner-p", "--plot", str(tmp_path / "cli.svg"))
     assert (tmp_path / "py.svg").read_bytes() == (tmp_path / "cli.svg").read_bytes()
-    # A method without sensitivities is refused, naming the key.
+    # What the sensitivities do not support (structural damping) is refused, naming the key.
+    damped = aeroflutter.load(COUCH, overrides={"structure.damping": 0.02})
     with pytest.raises(aeroflutter.InputError) as caught:
-        aeroflutter.sensitivity(aeroflutter.load(COUCH), method="loewy-k")
-    assert caught.value.key == "method"
+        aeroflutter.sensitivity(damped, method="loewy-k")
+    assert caught.value.key == "structure.damping"
 
 
 def test_divergence_sensitivities_equal_the_cli():

@@ -193,7 +193,7 @@ pub(crate) enum Command {
     },
     /// Flutter sensitivities: the derivative of the flutter (and divergence) point with respect to every section property of every segment.
     #[command(
-        after_help = "Methods: wagner-p and peters-2d-p (every sweep variable), pitt-peters-p and peters-he-p (every sweep variable), theodorsen-pk and theodorsen-k (wings and blades).\n\n\
+        after_help = "Methods: wagner-p and peters-2d-p (every sweep variable), pitt-peters-p and peters-he-p (every sweep variable), theodorsen-pk and theodorsen-k (wings and blades), loewy-k (blades in hover).\n\n\
                       Example:\n  aeroflutter sensitivity cases/goland.toml --method wagner-p --plot goland-sensitivity.svg --check 5"
     )]
     Sensitivity {
