@@ -382,10 +382,7 @@ fn a_jump_of_the_damping_has_no_sensitivities() {
         .any(|j| j.mode == first.mode && j.parameter == first.speed));
     let e = sensitivity::analyse(&c).expect_err("no sensitivities at a jump");
     let e = e.to_string();
-    assert!(
-        e.contains("jumps") && e.contains("not defined"),
-        "{e}"
-    );
+    assert!(e.contains("jumps") && e.contains("not defined"), "{e}");
 }
 
 /// pitt-peters-p on the Goland wing (V_ref = U, the fixed wing's flow):

@@ -49,7 +49,9 @@ impl Deficiency {
                 blades,
                 frequency_ratio: None,
                 ..
-            } => (d_omega - omega * d_rotor_speed / rotor_speed) / (f64::from(blades) * rotor_speed),
+            } => {
+                (d_omega - omega * d_rotor_speed / rotor_speed) / (f64::from(blades) * rotor_speed)
+            }
             _ => 0.0,
         }
     }

@@ -1,5 +1,6 @@
 //! The sensitivities of the p-k and k methods (Theodorsen's strip theory) on
-//! wings and blades.
+//! wings and blades, and of the modified k method with Loewy's returning
+//! wake (loewy-k, hover).
 //!
 //! At a p-k flutter point p = iω, so the p-k equation is the harmonic one,
 //!   T(ω, U, θ) x = (−ω²M + K − F(ω, U)) x = 0,
@@ -17,7 +18,10 @@
 //! `aero::strip::section_coefficients_dual`), on a blade with dU(r)/dΩ = r,
 //! and the dependence of C(k) on k through dC/dk in closed form
 //! (`aero::theodorsen::theodorsen_derivative`); along Ω, ∂T/∂Ω adds the
-//! centrifugal ∂K/∂Ω.
+//! centrifugal ∂K/∂Ω. With Loewy's C(k, h, m) (eqs. 2-9, 2-10) dC also
+//! carries ∂C/∂h dh and ∂C/∂m dm (`aero::loewy::loewy_slope`): h = 2πλR/(bQ)
+//! moves with a segment's half chord (dh = −h db/b), m = ω/(QΩ) with ω and
+//! Ω unless the case fixes it (`Deficiency::frequency_ratio_increment`).
 //!
 //! At ω = 0 the same matrix is the static one, T(0, U) = K − F(0, U) with
 //! C(0) = 1: static divergence is the airspeed U_D where its real
@@ -27,10 +31,10 @@
 use super::eigenvalue::{dot, nearest_index};
 use super::inflow::Direction;
 use super::{Parameter, Property, FORWARD_SPEED, ROTOR_SPEED};
+use crate::aero::deficiency::Deficiency;
 use crate::aero::strip::{
     force_of_coefficients, force_of_node_coefficients, section_coefficients_dual, Dual,
 };
-use crate::aero::deficiency::Deficiency;
 use crate::case::{Kind, SweepVariable};
 use crate::error::AnalysisError;
 use crate::linalg;
