@@ -330,8 +330,11 @@ fn nrel_loewy_k_matches_central_differences_and_scaling() {
 /// loewy-k on the NREL 5 MW blade with a steady inflow λ = 0.05: the wake
 /// spacing h = 2πλR/(bQ) is finite and moves with each segment's chord
 /// (dh = −h db/b), and m = ω/(QΩ) with ω and Ω; the flutter point (25.7 rpm)
-/// is a hump. The six largest sensitivities (chords among them) and the air
-/// density against central differences, and the scaling laws.
+/// is a hump. The four largest sensitivities (chords among them) and the air
+/// density against central differences of the flutter and the divergence
+/// point (33.9 rpm), and every segment's chord of the divergence point,
+/// where ω = 0 gives m = 0 and C(0, h, 0) = h/(h + π) moves with h alone;
+/// the scaling laws.
 #[test]
 fn nrel_loewy_k_with_inflow_matches_central_differences_and_scaling() {
     let c = shipped(
@@ -340,20 +343,30 @@ fn nrel_loewy_k_with_inflow_matches_central_differences_and_scaling() {
             "analysis.method=\"loewy-k\"",
             "analysis.inflow_ratio=0.05",
             "sweep.from=24.0",
-            "sweep.to=28.0",
-            "sweep.points=5",
+            "sweep.to=35.0",
+            "sweep.points=12",
         ],
     );
     let s = sensitivity::analyse(&c).expect("the sensitivities");
-    assert!(s.flutter[..6].iter().any(|e| matches!(
-        e.parameter,
-        Parameter::Section {
-            property: Property::Chord,
-            ..
-        }
-    )));
+    let divergence = s.divergence.expect("a divergence point");
+    let chord = |e: &&sensitivity::Sensitivity| {
+        matches!(
+            e.parameter,
+            Parameter::Section {
+                property: Property::Chord,
+                ..
+            }
+        )
+    };
+    assert!(s.flutter[..4].iter().any(|e| chord(&e)));
     scaling_laws(&s);
-    check_some(&c, &s, &[Parameter::AirDensity], 6);
+    check_some(&c, &s, &[Parameter::AirDensity], 4);
+    for e in s.flutter.iter().filter(chord) {
+        let fd =
+            central_difference(&c, e.parameter, STEP, Boundary::Divergence).expect("two analyses");
+        let d = e.divergence.expect("a divergence slope");
+        agree(e.parameter, e.value, divergence, d.derivative, fd);
+    }
 }
 
 /// Where the first flutter point is a jump of the damping across zero (the
