@@ -24,8 +24,9 @@
 //! Ω unless the case fixes it (`Deficiency::frequency_ratio_increment`).
 //!
 //! At ω = 0 the same matrix is the static one, T(0, U) = K − F(0, U) with
-//! C(0) = 1: static divergence is the airspeed U_D where its real
-//! eigenvalue μ nearest zero vanishes, and along det T(0, U_D(θ), θ) = 0
+//! C(0) = 1 (Loewy's: h/(h + π) where m = ω/(QΩ) = 0, or m is an integer):
+//! static divergence is the airspeed U_D where its real eigenvalue μ
+//! nearest zero vanishes, and along det T(0, U_D(θ), θ) = 0
 //!   dU_D/dθ = −(yᴴ ∂T(0)/∂θ x)/(yᴴ ∂T(0)/∂U x).
 
 use super::eigenvalue::{dot, nearest_index};
@@ -355,8 +356,8 @@ impl PkDifferentiator<'_, '_> {
 
     /// Newton's method on μ(U) = 0, μ the real eigenvalue nearest zero of
     /// the static matrix T(0, U) = K − F(0, U) (the divergence condition
-    /// det T(0, U) = 0; C(0) = 1), from the executor's divergence point,
-    /// with ∂μ/∂U = yᴴ ∂T/∂U x / (yᴴx), ∂T/∂U = −∂F(0, U)/∂U (+ ∂K/∂Ω
+    /// det T(0, U) = 0; C(0) = 1, or Loewy's k → 0 limit), from the
+    /// executor's divergence point, with ∂μ/∂U = yᴴ ∂T/∂U x / (yᴴx), ∂T/∂U = −∂F(0, U)/∂U (+ ∂K/∂Ω
     /// of a rotor-speed sweep).
     pub fn refine_static(&self, speed: f64) -> Result<StaticPoint, AnalysisError> {
         let mut speed = speed;
