@@ -369,21 +369,37 @@ fn nrel_loewy_k_with_inflow_matches_central_differences_and_scaling() {
     }
 }
 
-/// Where the first flutter point is a jump of the damping across zero (the
-/// modified k iteration has two solutions there: NREL 5 MW, loewy-k,
-/// λ = 0.05, whose coarse sweep finds first the jump at 27.1 rpm), the
-/// flutter point is not a smooth function of the properties: the
-/// sensitivities are refused with the reason, not printed.
+/// Loewy's resonance (Couch, λ = 0 so h = 0, m held near 1): C(k, h, m) is
+/// smooth in k for k > 0 however close the wake is to resonance (the
+/// derivatives grow like 1/k but stay finite), so at m = 0.999
+/// (|e^{i2πm} − 1| = 0.006 at the flutter point, 268.4 rpm) the sensitivities
+/// hold and match central differences (the four largest and the air density,
+/// flutter and divergence). At m = 0.98 the first flutter point (325.5 rpm)
+/// is a jump of the damping across zero (the modified k iteration has two
+/// solutions there): not a smooth function of the properties, so the
+/// sensitivities are refused with the reason and the resonance, not printed.
 #[test]
-fn a_jump_of_the_damping_has_no_sensitivities() {
+fn near_resonance_the_slopes_hold_and_a_jump_is_refused() {
     let c = shipped(
-        "nrel-5mw.toml",
+        "couch.toml",
         &[
-            "analysis.method=\"loewy-k\"",
-            "analysis.inflow_ratio=0.05",
-            "sweep.from=24.0",
-            "sweep.to=35.0",
+            "analysis.frequency_ratio=0.999",
+            "sweep.from=255.0",
+            "sweep.to=280.0",
             "sweep.points=6",
+        ],
+    );
+    let s = sensitivity::analyse(&c).expect("the sensitivities");
+    assert!(s.divergence.is_some());
+    scaling_laws(&s);
+    check_some(&c, &s, &[Parameter::AirDensity], 4);
+    let c = shipped(
+        "couch.toml",
+        &[
+            "analysis.frequency_ratio=0.98",
+            "sweep.from=50.0",
+            "sweep.to=400.0",
+            "sweep.points=36",
         ],
     );
     let a = aeroflutter::flutter::analyse(&c).expect("an analysis");
@@ -393,9 +409,13 @@ fn a_jump_of_the_damping_has_no_sensitivities() {
         .jumps
         .iter()
         .any(|j| j.mode == first.mode && j.parameter == first.speed));
-    let e = sensitivity::analyse(&c).expect_err("no sensitivities at a jump");
-    let e = e.to_string();
-    assert!(e.contains("jumps") && e.contains("not defined"), "{e}");
+    let e = sensitivity::analyse(&c)
+        .expect_err("no sensitivities at a jump")
+        .to_string();
+    assert!(
+        e.contains("jumps") && e.contains("near resonance") && e.contains("not defined"),
+        "{e}"
+    );
 }
 
 /// pitt-peters-p on the Goland wing (V_ref = U, the fixed wing's flow):
