@@ -236,37 +236,59 @@ pub(crate) fn derivative<'i>(
     wrt: SectionInput,
 ) -> impl Fn(Block, usize, &[Inputs], &mut Mat<f64>, (usize, usize)) + 'i {
     move |block, lag_terms, inputs, out, at| {
-        for s in segments.clone() {
-            let p = &inputs[s];
-            let slope = block.coefficient(p, wrt).d;
-            if slope == 0.0 {
-                continue;
-            }
-            let reference = reference(p);
-            let factor = slope / block.coefficient(&reference, wrt).v;
-            let segment = Segment {
-                integrator,
-                basis,
-                lag_terms,
-                index: s,
-            };
-            segment.add(block.kernel(), &reference, factor, out, at);
-        }
+        let over = Segments {
+            integrator,
+            basis,
+            range: segments.clone(),
+            lag_terms,
+        };
+        over.add_derivative(
+            block.kernel(),
+            |p| block.coefficient(p, wrt),
+            reference,
+            inputs,
+            out,
+            at,
+        );
     }
 }
 
-/// One segment's generated block, scaled.
-struct Segment<'i> {
+/// The segments a derivative is taken over, with what their blocks need.
+struct Segments<'i> {
     integrator: &'i Integrator<'i>,
     basis: &'i Basis,
+    range: std::ops::Range<usize>,
     lag_terms: usize,
-    index: usize,
 }
 
-impl Segment<'_> {
-    /// factor × the block of this segment alone at `inputs`, into `out` at `at`.
+impl Segments<'_> {
+    /// Σ over the segments of the coefficient's slope times the block of
+    /// that segment alone at its reference inputs over the coefficient
+    /// there, into `out` at `at` (see [`derivative`]).
+    fn add_derivative<I>(
+        &self,
+        kernel: BlockFn<I>,
+        coefficient: impl Fn(&I) -> Dual,
+        reference: impl Fn(&I) -> I,
+        inputs: &[I],
+        out: &mut Mat<f64>,
+        at: (usize, usize),
+    ) {
+        for s in self.range.clone() {
+            let slope = coefficient(&inputs[s]).d;
+            if slope == 0.0 {
+                continue;
+            }
+            let reference = reference(&inputs[s]);
+            let factor = slope / coefficient(&reference).v;
+            self.add(s, kernel, &reference, factor, out, at);
+        }
+    }
+
+    /// factor × the block of segment `s` alone at `inputs`, into `out` at `at`.
     fn add<I>(
         &self,
+        s: usize,
         kernel: BlockFn<I>,
         inputs: &I,
         factor: f64,
@@ -287,7 +309,6 @@ impl Segment<'_> {
             at,
             factor,
         };
-        let s = self.index;
         kernel(
             self.basis.set(),
             &layout,
@@ -378,22 +399,20 @@ pub(crate) fn inflow_derivative<'i>(
     wrt: SectionInput,
 ) -> impl Fn(InflowBlock, &[inflow_blocks::Inputs], &mut Mat<f64>, (usize, usize)) + 'i {
     move |block, inputs, out, at| {
-        for s in segments.clone() {
-            let p = &inputs[s];
-            let slope = block.coefficient(p, wrt).d;
-            if slope == 0.0 {
-                continue;
-            }
-            let reference = inflow_reference(p);
-            let factor = slope / block.coefficient(&reference, wrt).v;
-            let segment = Segment {
-                integrator,
-                basis,
-                lag_terms: 0,
-                index: s,
-            };
-            segment.add(block.kernel(), &reference, factor, out, at);
-        }
+        let over = Segments {
+            integrator,
+            basis,
+            range: segments.clone(),
+            lag_terms: 0,
+        };
+        over.add_derivative(
+            block.kernel(),
+            |p| block.coefficient(p, wrt),
+            inflow_reference,
+            inputs,
+            out,
+            at,
+        );
     }
 }
 
@@ -534,13 +553,13 @@ mod tests {
                 let reference = inflow_reference(&p);
                 let factor = block.coefficient(&p, SectionInput::Density).v
                     / block.coefficient(&reference, SectionInput::Density).v;
-                let segment = Segment {
+                let segment = Segments {
                     integrator: &integrator,
                     basis: &basis,
+                    range: 0..1,
                     lag_terms: 0,
-                    index: 0,
                 };
-                segment.add(block.kernel(), &reference, factor, &mut scaled, (0, 0));
+                segment.add(0, block.kernel(), &reference, factor, &mut scaled, (0, 0));
                 let big = (0..n)
                     .flat_map(|j| (0..n).map(move |i| (i, j)))
                     .map(|(i, j)| direct[(i, j)].abs())
