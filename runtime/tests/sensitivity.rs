@@ -934,6 +934,31 @@ fn the_command_reports_and_refuses() {
     assert_eq!(rows[0]["parameter"], "segment 1 gj");
     assert!(std::fs::read_to_string(&svg).unwrap().contains("<svg"));
     std::fs::remove_dir_all(&dir).unwrap();
+    // A sweep that ends 0.008 m/s past the flutter point (146.9716 m/s):
+    // 1 % more GJ moves it by 0.74 %, so the analysis at GJ(1 + 1e-4) finds
+    // no flutter point; that row is unchecked with a warning, the next one
+    // (polar inertia, 0.0070 m/s) is checked, and the table stands.
+    let out = common::run(&[
+        "sensitivity",
+        common::s(&goland),
+        "--method",
+        "wagner-p",
+        "--set",
+        "sweep.to=146.98",
+        "--check",
+        "2",
+        "--json",
+    ]);
+    assert!(out.status.success(), "{}", common::stderr(&out));
+    let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let rows = doc["sensitivities"].as_array().unwrap();
+    assert_eq!(rows[0]["parameter"], "segment 1 gj");
+    assert!(rows[0]["central_difference"].is_null());
+    let why = rows[0]["check_failed"].as_str().unwrap();
+    assert!(why.contains("no flutter point"), "{why}");
+    assert!(rows[1]["central_difference"].as_f64().is_some());
+    assert!(rows[1]["check_failed"].is_null());
+    assert!(common::stderr(&out).contains("segment 1 gj is unchecked"));
     let couch = common::case("couch.toml");
     let e = common::exits(
         2,

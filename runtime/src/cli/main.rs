@@ -387,23 +387,34 @@ fn run(cli: &Cli) -> Result<(), Error> {
             for w in &s.analysis.warnings {
                 say(format!("warning: {w}"));
             }
-            let checks = s
+            // A check whose analyses fail leaves its row unchecked, with a
+            // warning: the table itself stands.
+            let checks: Vec<report::sensitivity::Check> = s
                 .flutter
                 .iter()
                 .take(*check)
                 .map(|e| {
                     use aeroflutter::sensitivity::{central_difference, Boundary, CHECK_STEP};
-                    let fd = |b| central_difference(&case, e.parameter, CHECK_STEP, b);
-                    Ok::<_, Error>(report::sensitivity::Check {
+                    let fd = |b| {
+                        central_difference(&case, e.parameter, CHECK_STEP, b).map_err(|e| {
+                            format!("an analysis at θ(1 ± {CHECK_STEP:e}) failed: {e}")
+                        })
+                    };
+                    report::sensitivity::Check {
                         parameter: e.parameter,
-                        central_difference: fd(Boundary::Flutter)?,
-                        divergence: match s.divergence {
-                            Some(_) => Some(fd(Boundary::Divergence)?),
-                            None => None,
-                        },
-                    })
+                        central_difference: fd(Boundary::Flutter),
+                        divergence: s.divergence.map(|_| fd(Boundary::Divergence)),
+                    }
                 })
-                .collect::<Result<Vec<_>, _>>()?;
+                .collect();
+            for c in &checks {
+                if let Some(why) = c.failure() {
+                    say(format!(
+                        "warning: the central difference of {} is unchecked: {why}",
+                        c.parameter.name()
+                    ));
+                }
+            }
             let mut files = Vec::new();
             if let Some(path) = csv {
                 files.push((path, report::sensitivity::csv(&s)));

@@ -9,19 +9,43 @@ use serde::Serialize;
 use std::fmt::Write as _;
 
 /// A central-difference check of one sensitivity: dU_F/dθ (and dU_D/dθ
-/// where the sweep has a divergence point) from two full analyses at θ ± h.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// where the sweep has a divergence point) from two full analyses at θ ± h,
+/// or why those analyses gave none (the row is then shown unchecked).
+#[derive(Clone, Debug, PartialEq)]
 pub struct Check {
     pub parameter: Parameter,
-    pub central_difference: f64,
-    pub divergence: Option<f64>,
+    pub central_difference: Result<f64, String>,
+    pub divergence: Option<Result<f64, String>>,
 }
+
+impl Check {
+    /// Why a difference of this check failed, if one did.
+    pub fn failure(&self) -> Option<&str> {
+        [Some(&self.central_difference), self.divergence.as_ref()]
+            .into_iter()
+            .flatten()
+            .find_map(|r| r.as_ref().err().map(String::as_str))
+    }
+}
+
+/// The column of a check that gave no difference.
+const UNCHECKED: &str = "unchecked";
 
 /// "value (difference)": the difference of the normalised sensitivities
 /// (of (1/U)·dU/dθ where θ = 0) of the central difference `fd` and the
 /// slope `exact`, relative to the larger of |normalised| and 10⁻³ (the
-/// tests' criterion), for a point at `speed`.
-fn checked(variable: SweepVariable, fd: f64, exact: f64, value: f64, speed: f64) -> String {
+/// tests' criterion), for a point at `speed`; "unchecked" where the two
+/// analyses gave none.
+fn checked(
+    variable: SweepVariable,
+    fd: &Result<f64, String>,
+    exact: f64,
+    value: f64,
+    speed: f64,
+) -> String {
+    let Ok(fd) = *fd else {
+        return format!("{UNCHECKED:>25}");
+    };
     let scale = if value == 0.0 { 1.0 } else { value.abs() } / speed.abs();
     let rel = (fd - exact).abs() * scale / (exact.abs() * scale).max(1e-3);
     format!("{:>14.6e} ({rel:.1e})", display_speed(variable, fd))
@@ -109,13 +133,13 @@ pub fn table(case: &Case, s: &SensitivityAnalysis, checks: &[Check]) -> String {
                     "   {}",
                     checked(
                         s.variable,
-                        c.central_difference,
+                        &c.central_difference,
                         e.speed.central(),
                         e.value,
                         s.speed
                     )
                 );
-                if let (Some(fd), Some(d), Some(u)) = (c.divergence, e.divergence, s.divergence) {
+                if let (Some(fd), Some(d), Some(u)) = (&c.divergence, e.divergence, s.divergence) {
                     t += &format!("   {}", checked(s.variable, fd, d.derivative, e.value, u));
                 }
                 t
@@ -247,7 +271,8 @@ pub struct SensitivityEntry {
     pub d_speed_decrease: f64,
     /// dω_F/dθ, rad/s per unit θ.
     pub d_frequency_rad_s: f64,
-    /// A central difference of two full analyses, where one was asked for.
+    /// A central difference of two full analyses, where one was asked for
+    /// and both analyses gave a point.
     pub central_difference: Option<f64>,
     /// θ/U_D · dU_D/dθ of the divergence point, where the sweep has one.
     pub divergence_normalised: Option<f64>,
@@ -255,6 +280,8 @@ pub struct SensitivityEntry {
     pub d_divergence_speed: Option<f64>,
     /// dU_D/dθ from two full analyses, where a check was asked for.
     pub divergence_central_difference: Option<f64>,
+    /// Why a check that was asked for gave no difference.
+    pub check_failed: Option<String>,
     /// Δθ (SI) estimated to close the hump, where the crossing is one.
     pub hump_closure: Option<f64>,
 }
@@ -290,10 +317,13 @@ impl<'a> SensitivityDocument<'a> {
                     d_speed_increase: inc,
                     d_speed_decrease: dec,
                     d_frequency_rad_s: e.frequency,
-                    central_difference: check.map(|c| c.central_difference),
+                    central_difference: check.and_then(|c| c.central_difference.clone().ok()),
                     divergence_normalised: e.divergence.map(|d| d.normalised),
                     d_divergence_speed: e.divergence.map(|d| d.derivative),
-                    divergence_central_difference: check.and_then(|c| c.divergence),
+                    divergence_central_difference: check
+                        .and_then(|c| c.divergence.clone())
+                        .and_then(Result::ok),
+                    check_failed: check.and_then(|c| c.failure().map(str::to_string)),
                     hump_closure: e.hump_closure,
                 }
             })
