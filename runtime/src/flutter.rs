@@ -186,12 +186,14 @@ pub(crate) fn divergence(
 ) -> (Vec<DivergencePoint>, Option<String>) {
     let negatives = |u: f64| -> Result<usize, AnalysisError> {
         let s = static_stiffness(u)?;
-        let values = linalg::eigenvalues_real(s.as_ref()).map_err(|e| {
+        // With the eigenvectors: their residuals are what tells a solve that
+        // failed (a matrix of huge entries) from one that did not.
+        let e = linalg::eig_real(s.as_ref()).map_err(|e| {
             AnalysisError(format!(
                 "the static stiffness at {u:.4} could not be solved ({e})"
             ))
         })?;
-        Ok(values
+        Ok(e.values
             .iter()
             .filter(|v| v.re < 0.0 && v.im.abs() <= 1e-9 * v.re.abs())
             .count())

@@ -91,41 +91,6 @@ pub fn eig_real(a: MatRef<'_, f64>) -> Result<Eigen, LinalgError> {
     eig_real_impl(a, true)
 }
 
-/// The eigenvalues alone of a real non-symmetric matrix (balanced first):
-/// the Schur form without its vectors, about 30 % cheaper than
-/// [`eig_real`], for callers that only count roots. Without vectors there is
-/// no residual to check; faer reports a QR iteration that does not converge.
-pub fn eigenvalues_real(a: MatRef<'_, f64>) -> Result<Vec<c64>, LinalgError> {
-    let (n, b, _) = prepared(a, true)?;
-    let mut s_re = faer::diag::Diag::<f64>::zeros(n);
-    let mut s_im = faer::diag::Diag::<f64>::zeros(n);
-    let req = evd_scratch::<f64>(
-        n,
-        ComputeEigenvectors::No,
-        ComputeEigenvectors::No,
-        Par::Seq,
-        Default::default(),
-    );
-    let mut mem = MemBuffer::new(req);
-    evd_real(
-        b.as_ref(),
-        s_re.as_mut(),
-        s_im.as_mut(),
-        None,
-        None,
-        Par::Seq,
-        MemStack::new(&mut mem),
-        Default::default(),
-    )
-    .map_err(|_| LinalgError::NoConvergence)?;
-    let values: Vec<c64> = (0..n).map(|j| c64::new(s_re[j], s_im[j])).collect();
-    if values.iter().all(|v| v.finite()) {
-        Ok(values)
-    } else {
-        Err(LinalgError::NonFinite)
-    }
-}
-
 fn eig_real_impl(a: MatRef<'_, f64>, balanced: bool) -> Result<Eigen, LinalgError> {
     let (n, b, scale) = prepared(a, balanced)?;
     let mut s_re = faer::diag::Diag::<f64>::zeros(n);
@@ -338,22 +303,6 @@ mod tests {
         eprintln!("companion: worst relative root error {err:.2e}");
         assert!(err < 1e-12, "{err}");
         assert!(worst_residual(to_c(a.as_ref()).as_ref(), &e) < 1e-14);
-    }
-
-    /// The values alone are the known eigenvalues, well and badly scaled,
-    /// as accurately as with the vectors.
-    #[test]
-    fn eigenvalues_alone_are_the_known_ones() {
-        let mut rng = Rng(11);
-        for _ in 0..4 {
-            let (a, expected) = known_real(&mut rng);
-            for m in [a.clone(), badly_scaled(a.as_ref())] {
-                let values = eigenvalues_real(m.as_ref()).unwrap();
-                assert!(worst_rel_error(&expected, &values) < 1e-12);
-            }
-        }
-        let nan = Mat::<f64>::from_fn(3, 3, |i, j| if i == j { f64::NAN } else { 0.0 });
-        assert_eq!(eigenvalues_real(nan.as_ref()), Err(LinalgError::NonFinite));
     }
 
     #[test]

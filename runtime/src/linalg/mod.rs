@@ -30,7 +30,7 @@ mod symmetric;
 mod test_util;
 
 pub use balance::balance;
-pub use eigen::{eig_complex, eig_real, eigenvalues_real};
+pub use eigen::{eig_complex, eig_real};
 pub use generalized::generalized_eig_complex;
 pub use solve::{solve_complex, solve_real};
 pub use symmetric::{sym_generalized_eig, sym_generalized_eig_with, symmetric_rcond, MassScaling};
