@@ -29,6 +29,7 @@ use crate::tracking::{match_roots, pair_cost, Candidate, MAX_COST};
 use faer::{c64, Mat};
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Mutex;
 
 /// A harmonic theory at one sweep point: the structure there and the
 /// operating point the aerodynamics are evaluated at.
@@ -116,12 +117,30 @@ struct AtPoint<'p, 'a> {
     roots_at: FrozenRoots,
     local: Option<LocalForm>,
     counters: &'p Counters,
+    /// The full solves made at this point, by ω: a mode's first iterate and
+    /// its rank's first guess are the same ω, and solving it once gives the
+    /// same roots bit for bit.
+    solved: Mutex<Vec<(f64, Vec<Root>)>>,
 }
 
 impl FrequencyDependent for AtPoint<'_, '_> {
     fn roots_at(&self, parameter: f64, omega: f64) -> Result<Vec<Root>, AnalysisError> {
+        let earlier = |solved: &[(f64, Vec<Root>)]| {
+            solved
+                .iter()
+                .find(|(w, _)| w.to_bits() == omega.to_bits())
+                .map(|(_, roots)| roots.clone())
+        };
+        if let Some(roots) = earlier(&self.solved.lock().expect("no solve panics")) {
+            return Ok(roots);
+        }
         Counters::add(&self.counters.full_solves, 1);
-        (self.roots_at)(self.point, parameter, omega)
+        let roots = (self.roots_at)(self.point, parameter, omega)?;
+        self.solved
+            .lock()
+            .expect("no solve panics")
+            .push((omega, roots.clone()));
+        Ok(roots)
     }
 
     fn local_root(&self, parameter: f64, omega: f64, start: &Candidate) -> Option<Root> {
@@ -158,6 +177,7 @@ impl Iterated<'_> {
             roots_at: self.roots_at,
             local: self.local,
             counters: &self.counters,
+            solved: Mutex::new(Vec::new()),
         })?;
         self.plant.place(&at, roots(&mut out));
         Ok(out)
