@@ -28,8 +28,9 @@ use crate::structure::Structure;
 use crate::tracking::{match_roots, pair_cost, Candidate, MAX_COST};
 use faer::{c64, Mat};
 use rayon::prelude::*;
+use std::collections::VecDeque;
 use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::Mutex;
+use std::sync::{Arc, Mutex};
 
 /// A harmonic theory at one sweep point: the structure there and the
 /// operating point the aerodynamics are evaluated at.
@@ -68,7 +69,15 @@ pub struct Iterated<'a> {
     pub local: Option<LocalForm>,
     pub settings: Iteration,
     pub counters: Counters,
+    /// The full solves at the points solved last ([`KEPT_POINTS`]).
+    solved: Mutex<VecDeque<(f64, Arc<Solved>)>>,
 }
+
+/// How many recent sweep points keep their full solves: tracking solves a
+/// point again with another hint (a nearer neighbour, a halved step) and a
+/// crossing's refinement returns to points just solved, and a mode whose
+/// start is unchanged repeats the solves of the earlier call.
+const KEPT_POINTS: usize = 4;
 
 impl<'a> Iterated<'a> {
     pub fn new(
@@ -85,6 +94,7 @@ impl<'a> Iterated<'a> {
             local,
             settings,
             counters: Counters::default(),
+            solved: Mutex::new(VecDeque::with_capacity(KEPT_POINTS + 1)),
         }
     }
 }
@@ -117,29 +127,39 @@ struct AtPoint<'p, 'a> {
     roots_at: FrozenRoots,
     local: Option<LocalForm>,
     counters: &'p Counters,
-    /// The full solves made at this point, by ω: a mode's first iterate and
-    /// its rank's first guess are the same ω, and solving it once gives the
-    /// same roots bit for bit.
-    solved: Mutex<Vec<(f64, Vec<Root>)>>,
+    solved: &'p Solved,
+}
+
+/// The full solves made at one sweep point, by ω: a mode's first iterate
+/// and its rank's first guess are the same ω, as are the iterates of a mode
+/// solved again from the same start, and solving each ω once gives the same
+/// roots bit for bit.
+#[derive(Default)]
+struct Solved(Mutex<Vec<(f64, Vec<Root>)>>);
+
+impl Solved {
+    fn get(&self, omega: f64) -> Option<Vec<Root>> {
+        let solved = self.0.lock().expect("no solve panics");
+        solved
+            .iter()
+            .find(|(w, _)| w.to_bits() == omega.to_bits())
+            .map(|(_, roots)| roots.clone())
+    }
+
+    fn put(&self, omega: f64, roots: &[Root]) {
+        let mut solved = self.0.lock().expect("no solve panics");
+        solved.push((omega, roots.to_vec()));
+    }
 }
 
 impl FrequencyDependent for AtPoint<'_, '_> {
     fn roots_at(&self, parameter: f64, omega: f64) -> Result<Vec<Root>, AnalysisError> {
-        let earlier = |solved: &[(f64, Vec<Root>)]| {
-            solved
-                .iter()
-                .find(|(w, _)| w.to_bits() == omega.to_bits())
-                .map(|(_, roots)| roots.clone())
-        };
-        if let Some(roots) = earlier(&self.solved.lock().expect("no solve panics")) {
+        if let Some(roots) = self.solved.get(omega) {
             return Ok(roots);
         }
         Counters::add(&self.counters.full_solves, 1);
         let roots = (self.roots_at)(self.point, parameter, omega)?;
-        self.solved
-            .lock()
-            .expect("no solve panics")
-            .push((omega, roots.clone()));
+        self.solved.put(omega, &roots);
         Ok(roots)
     }
 
@@ -156,6 +176,22 @@ impl FrequencyDependent for AtPoint<'_, '_> {
 }
 
 impl Iterated<'_> {
+    /// The full solves kept for `parameter`, new if it is not among the
+    /// last [`KEPT_POINTS`] points.
+    fn solved_at(&self, parameter: f64) -> Arc<Solved> {
+        let mut kept = self.solved.lock().expect("no solve panics");
+        if let Some((_, s)) = kept
+            .iter()
+            .find(|(p, _)| p.to_bits() == parameter.to_bits())
+        {
+            return s.clone();
+        }
+        let s = Arc::new(Solved::default());
+        kept.push_front((parameter, s.clone()));
+        kept.truncate(KEPT_POINTS);
+        s
+    }
+
     /// `f` applied to the problem at a sweep point; the roots it returns
     /// placed on the sweep.
     fn at<T>(
@@ -177,7 +213,7 @@ impl Iterated<'_> {
             roots_at: self.roots_at,
             local: self.local,
             counters: &self.counters,
-            solved: Mutex::new(Vec::new()),
+            solved: &self.solved_at(parameter),
         })?;
         self.plant.place(&at, roots(&mut out));
         Ok(out)
