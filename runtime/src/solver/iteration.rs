@@ -17,7 +17,18 @@
 //! continuous function of ω (an order statistic of continuous functions), so
 //! f(ω) = ω_r(ω) − ω can be bracketed and solved safely, and distinct ranks
 //! give distinct roots. The tracker then assigns the roots to the modes
-//! jointly.
+//! jointly. A root that Newton steps converged has its rank counted from its
+//! own copy in a full solve at its frequency ([`held_rank`]).
+//!
+//! A full solve is a pure function of the point and ω, so each is made once:
+//! the solves of the last [`KEPT_POINTS`] points are kept by ω and reused
+//! bit for bit (a mode's first iterate is its rank's first guess; tracking
+//! and refinement solve a point again). The iterates themselves are left as
+//! they are: with Loewy's wake near resonance f(ω) jumps and has several
+//! roots, and which one a mode settles on depends on the path of its
+//! iterates (the IEA 15 MW blade's loewy-k flutter points move with the
+//! tolerance alone, 1e-8 to 3e-9), so a bracketing step or a better first
+//! step changes the answers there.
 
 use super::newton::Polynomial;
 use super::{Plant, Root, RootSolver, StartModes, Work};
@@ -396,9 +407,10 @@ pub fn iterate(
         .par_iter()
         .map(|r| match r.rank {
             Some(rank) => Ok(rank),
-            None => Ok(rank_of(
+            None => Ok(held_rank(
                 &problem.roots_at(parameter, r.root.frequency)?,
-                r.root.frequency,
+                &r.root,
+                settings.tolerance,
             )),
         })
         .collect::<Result<_, AnalysisError>>()?;
@@ -655,6 +667,16 @@ fn rank_of(roots: &[Root], omega: f64) -> usize {
             .count()
 }
 
+/// The rank of a root converged by Newton steps among `all`, the roots of
+/// a full solve at its frequency: the rank of its own copy there. Its copy's
+/// frequency differs from the one it converged at by up to the tolerance,
+/// so counting the roots below the converged frequency would count the copy
+/// itself where that difference is negative.
+fn held_rank(all: &[Root], root: &Root, tolerance: f64) -> usize {
+    let own = all.iter().find(|a| same_root(a, root, tolerance));
+    rank_of(all, own.map_or(root.frequency, |a| a.frequency))
+}
+
 /// The rank-r root continued from its value `first` at the guess by Newton
 /// steps ([`continue_local`]), kept if one full solve at its frequency
 /// confirms that it is a root there of that rank: a fixed point of
@@ -794,4 +816,40 @@ fn solve_rank(
         }
     }
     Ok(Rank::Unconverged)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn root(frequency: f64, damping: f64) -> Root {
+        Root {
+            speed: 1.0,
+            frequency,
+            damping,
+            sigma: None,
+            reduced_frequency: None,
+            shape: vec![c64::new(1.0, 0.0)],
+        }
+    }
+
+    /// A converged root at 10 rad/s whose copy in the full solve there lies
+    /// 1e-10 below it, with one real pair (rank 0) and a root at 5 rad/s
+    /// below: its rank is 2, where counting the roots below 10 rad/s counts
+    /// the copy too and gives 3; a copy above gives 2 either way.
+    #[test]
+    fn a_held_root_is_ranked_by_its_own_copy() {
+        let converged = root(10.0, -0.02);
+        for (offset, counted) in [(-1e-10, 3), (1e-10, 2)] {
+            let all = vec![
+                root(0.0, -1.0),
+                root(0.0, -1.0),
+                root(5.0, -0.01),
+                root(10.0 + offset, -0.02),
+                root(20.0, -0.03),
+            ];
+            assert_eq!(rank_of(&all, converged.frequency), counted);
+            assert_eq!(held_rank(&all, &converged, 1e-9), 2);
+        }
+    }
 }
