@@ -1,0 +1,38 @@
+//! The frequency iteration's kept full solves (issue 10): a sweep point
+//! solved again costs no eigen solve and gives the same roots.
+
+use aeroflutter::case::{self, FlutterSettings};
+use aeroflutter::model::Model;
+use aeroflutter::problem::FlutterProblem;
+use std::path::Path;
+
+/// Couch's blade (loewy-k, the modified k method): a point solved again
+/// with the same hint costs no eigen solve and gives the first solve's
+/// roots bit for bit, which a fresh solver also gives; once four other
+/// points have been solved the point's solves are dropped and it is solved
+/// afresh, to the same roots.
+#[test]
+fn a_point_solved_again_repeats_no_solve() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../cases/couch.toml");
+    let case = case::load(&path, &[]).expect("the shipped case loads");
+    let model = Model::new(&case).expect("well conditioned");
+    let settings = FlutterSettings::of(&case).expect("valid");
+    let problem = FlutterProblem::new(&model, settings).expect("a problem");
+    let parameters = problem.parameters();
+    let solver = problem.root_solver().expect("loewy-k has a solver");
+    let solves = || solver.work().expect("an iterated solver").full_solves;
+    let p = parameters[parameters.len() / 2];
+    let first = solver.roots(p, None).expect("roots");
+    let spent = solves();
+    assert!(spent > 0);
+    assert_eq!(solver.roots(p, None).expect("roots"), first);
+    assert_eq!(solves(), spent, "the repeated point solved again");
+    let fresh = problem.root_solver().expect("a solver");
+    assert_eq!(fresh.roots(p, None).expect("roots"), first);
+    for &q in &parameters[..4] {
+        solver.roots(q, None).expect("roots");
+    }
+    let before = solves();
+    assert_eq!(solver.roots(p, None).expect("roots"), first);
+    assert!(solves() > before, "an evicted point was not solved afresh");
+}
