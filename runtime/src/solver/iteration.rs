@@ -18,7 +18,9 @@
 //! f(ω) = ω_r(ω) − ω can be bracketed and solved safely, and distinct ranks
 //! give distinct roots. The tracker then assigns the roots to the modes
 //! jointly. A root that Newton steps converged has its rank counted from its
-//! own copy in a full solve at its frequency ([`held_rank`]).
+//! own copy in a full solve at its frequency ([`held_rank`]), and a rank's
+//! search down for a bracket ends where the rank turns overdamped
+//! ([`solve_rank`]).
 //!
 //! A full solve is a pure function of the point and ω, so each is made once:
 //! the solves of the last [`KEPT_POINTS`] points are kept by ω and reused
@@ -707,6 +709,9 @@ type Sample = (f64, f64, Option<Root>);
 /// Solves f(ω) = ω_r(ω) − ω = 0 for one rank: secant steps from `guess`,
 /// then, if they do not settle, a bracket (f > 0 as ω → 0, f < 0 for large
 /// ω) searched outward from the guess and closed by the Illinois method.
+/// The search down ends as soon as the rank is overdamped there (a rank
+/// turning overdamped as ω falls has no f > 0 below), instead of at
+/// [`OVERDAMPED`] of the guess.
 fn solve_rank(
     problem: &dyn FrequencyDependent,
     parameter: f64,
@@ -777,6 +782,11 @@ fn solve_rank(
         if done(&s) {
             return Ok(Rank::Root(s.2.expect("checked by done")));
         }
+        // A rank already overdamped below where it was oscillatory with
+        // f < 0 is overdamped.
+        if s.2.is_none() && below.is_none() {
+            return Ok(Rank::Unconverged);
+        }
         if s.1 > 0.0 {
             below = Some(s);
         } else {
@@ -831,6 +841,46 @@ mod tests {
             reduced_frequency: None,
             shape: vec![c64::new(1.0, 0.0)],
         }
+    }
+
+    /// One complex pair whose frequency is half the frozen ω above 1 rad/s
+    /// and which is a real pair at and below it, and a pair at 4 rad/s; the
+    /// eigen solves are counted.
+    struct Turning(std::sync::atomic::AtomicUsize);
+
+    impl FrequencyDependent for Turning {
+        fn roots_at(&self, _: f64, omega: f64) -> Result<Vec<Root>, AnalysisError> {
+            self.0.fetch_add(1, Ordering::Relaxed);
+            let low = if omega > 1.0 {
+                vec![root(0.5 * omega, -0.1)]
+            } else {
+                vec![root(0.0, -1.0), root(0.0, -2.0)]
+            };
+            Ok([low, vec![root(4.0, -0.01)]].concat())
+        }
+    }
+
+    /// The pair turning overdamped below 1 rad/s (rank 0 from 1 to 8 rad/s)
+    /// has no root of ω_r(ω) = ω: from a guess of 10 rad/s its rank is
+    /// unconverged within
+    /// a few solves (the search down stops at the first overdamped probe, not
+    /// at 1e-3 of the guess); the pair at 4 rad/s is still found.
+    #[test]
+    fn a_rank_turning_overdamped_stops_at_the_first_overdamped_probe() {
+        let settings = Iteration {
+            tolerance: 1e-8,
+            max_iterations: 40,
+        };
+        let turning = Turning(Default::default());
+        let solved = solve_rank(&turning, 1.0, 0, 10.0, settings).expect("solves");
+        assert!(matches!(solved, Rank::Unconverged));
+        let used = turning.0.load(Ordering::Relaxed);
+        assert!(used <= 6, "{used} solves");
+        // Between 1 and 8 rad/s the fixed pair is rank 1.
+        let Rank::Root(r) = solve_rank(&turning, 1.0, 1, 3.0, settings).expect("solves") else {
+            panic!("the pair at 4 rad/s was not found");
+        };
+        assert!((r.frequency - 4.0).abs() < 1e-9);
     }
 
     /// A converged root at 10 rad/s whose copy in the full solve there lies
