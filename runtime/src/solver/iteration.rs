@@ -17,7 +17,20 @@
 //! continuous function of ω (an order statistic of continuous functions), so
 //! f(ω) = ω_r(ω) − ω can be bracketed and solved safely, and distinct ranks
 //! give distinct roots. The tracker then assigns the roots to the modes
-//! jointly.
+//! jointly. A root that Newton steps converged has its rank counted from its
+//! own copy in a full solve at its frequency ([`held_rank`]), and a rank's
+//! search down for a bracket ends where the rank turns overdamped
+//! ([`solve_rank`]).
+//!
+//! A full solve is a pure function of the point and ω, so each is made once:
+//! the solves of the last [`KEPT_POINTS`] points are kept by ω and reused
+//! bit for bit (a mode's first iterate is its rank's first guess; tracking
+//! and refinement solve a point again). The iterates themselves are left as
+//! they are: with Loewy's wake near resonance f(ω) jumps and has several
+//! roots, and which one a mode settles on depends on the path of its
+//! iterates (the IEA 15 MW blade's loewy-k flutter points move with the
+//! tolerance alone, 1e-8 to 3e-9), so a bracketing step or a better first
+//! step changes the answers there.
 
 use super::newton::Polynomial;
 use super::{Plant, Root, RootSolver, StartModes, Work};
@@ -28,7 +41,9 @@ use crate::structure::Structure;
 use crate::tracking::{match_roots, pair_cost, Candidate, MAX_COST};
 use faer::{c64, Mat};
 use rayon::prelude::*;
+use std::collections::VecDeque;
 use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex};
 
 /// A harmonic theory at one sweep point: the structure there and the
 /// operating point the aerodynamics are evaluated at.
@@ -67,7 +82,15 @@ pub struct Iterated<'a> {
     pub local: Option<LocalForm>,
     pub settings: Iteration,
     pub counters: Counters,
+    /// The full solves at the points solved last ([`KEPT_POINTS`]).
+    solved: Mutex<VecDeque<(f64, Arc<Solved>)>>,
 }
+
+/// How many recent sweep points keep their full solves: tracking solves a
+/// point again with another hint (a nearer neighbour, a halved step) and a
+/// crossing's refinement returns to points just solved, and a mode whose
+/// start is unchanged repeats the solves of the earlier call.
+const KEPT_POINTS: usize = 4;
 
 impl<'a> Iterated<'a> {
     pub fn new(
@@ -84,6 +107,7 @@ impl<'a> Iterated<'a> {
             local,
             settings,
             counters: Counters::default(),
+            solved: Mutex::new(VecDeque::with_capacity(KEPT_POINTS + 1)),
         }
     }
 }
@@ -116,12 +140,40 @@ struct AtPoint<'p, 'a> {
     roots_at: FrozenRoots,
     local: Option<LocalForm>,
     counters: &'p Counters,
+    solved: &'p Solved,
+}
+
+/// The full solves made at one sweep point, by ω: a mode's first iterate
+/// and its rank's first guess are the same ω, as are the iterates of a mode
+/// solved again from the same start, and solving each ω once gives the same
+/// roots bit for bit.
+#[derive(Default)]
+struct Solved(Mutex<Vec<(f64, Vec<Root>)>>);
+
+impl Solved {
+    fn get(&self, omega: f64) -> Option<Vec<Root>> {
+        let solved = self.0.lock().expect("no solve panics");
+        solved
+            .iter()
+            .find(|(w, _)| w.to_bits() == omega.to_bits())
+            .map(|(_, roots)| roots.clone())
+    }
+
+    fn put(&self, omega: f64, roots: &[Root]) {
+        let mut solved = self.0.lock().expect("no solve panics");
+        solved.push((omega, roots.to_vec()));
+    }
 }
 
 impl FrequencyDependent for AtPoint<'_, '_> {
     fn roots_at(&self, parameter: f64, omega: f64) -> Result<Vec<Root>, AnalysisError> {
+        if let Some(roots) = self.solved.get(omega) {
+            return Ok(roots);
+        }
         Counters::add(&self.counters.full_solves, 1);
-        (self.roots_at)(self.point, parameter, omega)
+        let roots = (self.roots_at)(self.point, parameter, omega)?;
+        self.solved.put(omega, &roots);
+        Ok(roots)
     }
 
     fn local_root(&self, parameter: f64, omega: f64, start: &Candidate) -> Option<Root> {
@@ -137,6 +189,22 @@ impl FrequencyDependent for AtPoint<'_, '_> {
 }
 
 impl Iterated<'_> {
+    /// The full solves kept for `parameter`, new if it is not among the
+    /// last [`KEPT_POINTS`] points.
+    fn solved_at(&self, parameter: f64) -> Arc<Solved> {
+        let mut kept = self.solved.lock().expect("no solve panics");
+        if let Some((_, s)) = kept
+            .iter()
+            .find(|(p, _)| p.to_bits() == parameter.to_bits())
+        {
+            return s.clone();
+        }
+        let s = Arc::new(Solved::default());
+        kept.push_front((parameter, s.clone()));
+        kept.truncate(KEPT_POINTS);
+        s
+    }
+
     /// `f` applied to the problem at a sweep point; the roots it returns
     /// placed on the sweep.
     fn at<T>(
@@ -158,6 +226,7 @@ impl Iterated<'_> {
             roots_at: self.roots_at,
             local: self.local,
             counters: &self.counters,
+            solved: &self.solved_at(parameter),
         })?;
         self.plant.place(&at, roots(&mut out));
         Ok(out)
@@ -340,9 +409,10 @@ pub fn iterate(
         .par_iter()
         .map(|r| match r.rank {
             Some(rank) => Ok(rank),
-            None => Ok(rank_of(
+            None => Ok(held_rank(
                 &problem.roots_at(parameter, r.root.frequency)?,
-                r.root.frequency,
+                &r.root,
+                settings.tolerance,
             )),
         })
         .collect::<Result<_, AnalysisError>>()?;
@@ -599,6 +669,16 @@ fn rank_of(roots: &[Root], omega: f64) -> usize {
             .count()
 }
 
+/// The rank of a root converged by Newton steps among `all`, the roots of
+/// a full solve at its frequency: the rank of its own copy there. Its copy's
+/// frequency differs from the one it converged at by up to the tolerance,
+/// so counting the roots below the converged frequency would count the copy
+/// itself where that difference is negative.
+fn held_rank(all: &[Root], root: &Root, tolerance: f64) -> usize {
+    let own = all.iter().find(|a| same_root(a, root, tolerance));
+    rank_of(all, own.map_or(root.frequency, |a| a.frequency))
+}
+
 /// The rank-r root continued from its value `first` at the guess by Newton
 /// steps ([`continue_local`]), kept if one full solve at its frequency
 /// confirms that it is a root there of that rank: a fixed point of
@@ -629,6 +709,9 @@ type Sample = (f64, f64, Option<Root>);
 /// Solves f(ω) = ω_r(ω) − ω = 0 for one rank: secant steps from `guess`,
 /// then, if they do not settle, a bracket (f > 0 as ω → 0, f < 0 for large
 /// ω) searched outward from the guess and closed by the Illinois method.
+/// The search down ends as soon as the rank is overdamped there (a rank
+/// turning overdamped as ω falls has no f > 0 below), instead of at
+/// [`OVERDAMPED`] of the guess.
 fn solve_rank(
     problem: &dyn FrequencyDependent,
     parameter: f64,
@@ -699,6 +782,11 @@ fn solve_rank(
         if done(&s) {
             return Ok(Rank::Root(s.2.expect("checked by done")));
         }
+        // A rank already overdamped below where it was oscillatory with
+        // f < 0 is overdamped.
+        if s.2.is_none() && below.is_none() {
+            return Ok(Rank::Unconverged);
+        }
         if s.1 > 0.0 {
             below = Some(s);
         } else {
@@ -738,4 +826,80 @@ fn solve_rank(
         }
     }
     Ok(Rank::Unconverged)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn root(frequency: f64, damping: f64) -> Root {
+        Root {
+            speed: 1.0,
+            frequency,
+            damping,
+            sigma: None,
+            reduced_frequency: None,
+            shape: vec![c64::new(1.0, 0.0)],
+        }
+    }
+
+    /// One complex pair whose frequency is half the frozen ω above 1 rad/s
+    /// and which is a real pair at and below it, and a pair at 4 rad/s; the
+    /// eigen solves are counted.
+    struct Turning(std::sync::atomic::AtomicUsize);
+
+    impl FrequencyDependent for Turning {
+        fn roots_at(&self, _: f64, omega: f64) -> Result<Vec<Root>, AnalysisError> {
+            self.0.fetch_add(1, Ordering::Relaxed);
+            let low = if omega > 1.0 {
+                vec![root(0.5 * omega, -0.1)]
+            } else {
+                vec![root(0.0, -1.0), root(0.0, -2.0)]
+            };
+            Ok([low, vec![root(4.0, -0.01)]].concat())
+        }
+    }
+
+    /// The pair turning overdamped below 1 rad/s (rank 0 from 1 to 8 rad/s)
+    /// has no root of ω_r(ω) = ω: from a guess of 10 rad/s its rank is
+    /// unconverged within
+    /// a few solves (the search down stops at the first overdamped probe, not
+    /// at 1e-3 of the guess); the pair at 4 rad/s is still found.
+    #[test]
+    fn a_rank_turning_overdamped_stops_at_the_first_overdamped_probe() {
+        let settings = Iteration {
+            tolerance: 1e-8,
+            max_iterations: 40,
+        };
+        let turning = Turning(Default::default());
+        let solved = solve_rank(&turning, 1.0, 0, 10.0, settings).expect("solves");
+        assert!(matches!(solved, Rank::Unconverged));
+        let used = turning.0.load(Ordering::Relaxed);
+        assert!(used <= 6, "{used} solves");
+        // Between 1 and 8 rad/s the fixed pair is rank 1.
+        let Rank::Root(r) = solve_rank(&turning, 1.0, 1, 3.0, settings).expect("solves") else {
+            panic!("the pair at 4 rad/s was not found");
+        };
+        assert!((r.frequency - 4.0).abs() < 1e-9);
+    }
+
+    /// A converged root at 10 rad/s whose copy in the full solve there lies
+    /// 1e-10 below it, with one real pair (rank 0) and a root at 5 rad/s
+    /// below: its rank is 2, where counting the roots below 10 rad/s counts
+    /// the copy too and gives 3; a copy above gives 2 either way.
+    #[test]
+    fn a_held_root_is_ranked_by_its_own_copy() {
+        let converged = root(10.0, -0.02);
+        for (offset, counted) in [(-1e-10, 3), (1e-10, 2)] {
+            let all = vec![
+                root(0.0, -1.0),
+                root(0.0, -1.0),
+                root(5.0, -0.01),
+                root(10.0 + offset, -0.02),
+                root(20.0, -0.03),
+            ];
+            assert_eq!(rank_of(&all, converged.frequency), counted);
+            assert_eq!(held_rank(&all, &converged, 1e-9), 2);
+        }
+    }
 }
