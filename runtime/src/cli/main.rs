@@ -18,6 +18,7 @@ use std::process::ExitCode;
 /// mimalloc keeps freed blocks for reuse: the sweep's many small eigen
 /// solves, run across threads, otherwise cost glibc's arenas a trim and a page
 /// fault per solve (about 5–10 % of a p-method run).
+#[cfg(feature = "mimalloc")]
 #[global_allocator]
 static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
