@@ -22,18 +22,7 @@ pub use crate::case::peters_he_totals;
 /// The Peters–He model with the state count of a Table 3.1 row (harmonics
 /// and radial power both N, total (N+1)(N+2)/2); see [`peters_he_harmonics`].
 pub fn peters_he(total_states: usize, flow: &Flow, blades: u32) -> Result<InflowModel, String> {
-    let totals = peters_he_totals();
-    match totals.iter().position(|&t| t == total_states) {
-        Some(order) => peters_he_harmonics(order as u32, order as u32, flow, blades),
-        None => Err(format!(
-            "Peters–He: {total_states} is not a state total of Table 3.1; valid totals are {}",
-            totals
-                .iter()
-                .map(|t| t.to_string())
-                .collect::<Vec<_>>()
-                .join(", ")
-        )),
-    }
+    peters_he_selected(PetersHeStates::Total(total_states), flow, blades)
 }
 
 pub use crate::case::PetersHeStates;
@@ -44,12 +33,75 @@ pub fn peters_he_selected(
     flow: &Flow,
     blades: u32,
 ) -> Result<InflowModel, String> {
+    let (max_harmonic, max_order) = harmonics_and_order(states)?;
+    peters_he_harmonics(max_harmonic, max_order, flow, blades)
+}
+
+/// (harmonics, radial power) of a state selection: a Table 3.1 total N's
+/// row has both (N+1)(N+2)/2 = total.
+fn harmonics_and_order(states: PetersHeStates) -> Result<(u32, u32), String> {
     match states {
-        PetersHeStates::Total(n) => peters_he(n, flow, blades),
-        PetersHeStates::Harmonics { harmonics, order } => {
-            peters_he_harmonics(harmonics, order, flow, blades)
+        PetersHeStates::Total(n) => {
+            let totals = peters_he_totals();
+            match totals.iter().position(|&t| t == n) {
+                Some(order) => Ok((order as u32, order as u32)),
+                None => Err(format!(
+                    "Peters–He: {n} is not a state total of Table 3.1; valid totals are {}",
+                    totals
+                        .iter()
+                        .map(|t| t.to_string())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )),
+            }
         }
+        PetersHeStates::Harmonics { harmonics, order } => Ok((harmonics, order)),
     }
+}
+
+/// The bounds of the models built: radial power at most
+/// [`PETERS_HE_MAX_ORDER`], no more harmonics than the power (section 3.5).
+fn check_orders(max_harmonic: u32, max_order: u32) -> Result<(), String> {
+    if max_order > PETERS_HE_MAX_ORDER {
+        return Err(format!(
+            "Peters–He: radial power {max_order} is above the supported maximum \
+             {PETERS_HE_MAX_ORDER}"
+        ));
+    }
+    if max_harmonic > max_order {
+        return Err(format!(
+            "Peters–He: the number of harmonics ({max_harmonic}) cannot exceed the polynomial \
+             order ({max_order}) (section 3.5)"
+        ));
+    }
+    Ok(())
+}
+
+/// The skew factor of L̃'s entry of rows r, columns m (eqs. 2-43..2-45):
+/// X^m in the cosine rows r = 0, else X^|m−r| ± (−1)^min(r,m) X^(m+r) (+ for
+/// cosine, − for sine); `power(k)` is X^k, or its derivative in X.
+fn skew_factor(cosine: bool, r: u32, m: u32, power: impl Fn(u32) -> f64) -> f64 {
+    if cosine && r == 0 {
+        power(m)
+    } else {
+        let sign = if cosine { 1.0 } else { -1.0 } * sign_pow(r.min(m));
+        power(m.abs_diff(r)) + sign * power(m + r)
+    }
+}
+
+/// V̂'s diagonal over a family's states (eqs. 2-49..2-52): the mean-state
+/// value for the cosine α_1^0, the mass-flow value for all others.
+fn state_weights(pairs: &[(u32, u32)], cosine: bool, mean_state: f64, mass_flow: f64) -> Vec<f64> {
+    pairs
+        .iter()
+        .map(|&pair| {
+            if cosine && pair == (0, 1) {
+                mean_state
+            } else {
+                mass_flow
+            }
+        })
+        .collect()
 }
 
 /// The Peters–He model (eqs. 2-38..2-55, corrected) with harmonics
@@ -88,46 +140,21 @@ pub fn peters_he_harmonics(
     blades: u32,
 ) -> Result<InflowModel, String> {
     check_blades(blades)?;
-    if max_order > PETERS_HE_MAX_ORDER {
-        return Err(format!(
-            "Peters–He: radial power {max_order} is above the supported maximum \
-             {PETERS_HE_MAX_ORDER}"
-        ));
-    }
-    if max_harmonic > max_order {
-        return Err(format!(
-            "Peters–He: the number of harmonics ({max_harmonic}) cannot exceed the polynomial \
-             order ({max_order}) (section 3.5)"
-        ));
-    }
+    check_orders(max_harmonic, max_order)?;
     let fp = flow.parameters()?;
     let x = fp.skew_parameter;
     let tables = tables(max_harmonic, max_order)?;
     let (cos_pairs, sin_pairs) = (&tables.cos_pairs, &tables.sin_pairs);
 
     let xp = |k: u32| x.powi(k as i32);
-    let cos_multiplier = |r: u32, m: u32| {
-        if r == 0 {
-            xp(m)
-        } else {
-            xp(m.abs_diff(r)) + sign_pow(r.min(m)) * xp(m + r)
-        }
-    };
-    let sin_multiplier = |r: u32, m: u32| xp(m.abs_diff(r)) - sign_pow(r.min(m)) * xp(m + r);
-
-    let l_cos = influence(cos_pairs, &tables.gamma_cos, cos_multiplier);
-    let l_sin = influence(sin_pairs, &tables.gamma_sin, sin_multiplier);
-    let v_cos: Vec<f64> = cos_pairs
-        .iter()
-        .map(|&(r, j)| {
-            if (r, j) == (0, 1) {
-                fp.mean_state
-            } else {
-                fp.mass_flow
-            }
-        })
-        .collect();
-    let v_sin = vec![fp.mass_flow; sin_pairs.len()];
+    let l_cos = influence(cos_pairs, &tables.gamma_cos, |r, m| {
+        skew_factor(true, r, m, xp)
+    });
+    let l_sin = influence(sin_pairs, &tables.gamma_sin, |r, m| {
+        skew_factor(false, r, m, xp)
+    });
+    let v_cos = state_weights(cos_pairs, true, fp.mean_state, fp.mass_flow);
+    let v_sin = state_weights(sin_pairs, false, fp.mean_state, fp.mass_flow);
     let d_cos = solve_right(&l_cos, &v_cos, "the Peters–He cosine influence matrix L̃ᶜ")?;
     let d_sin = solve_right(&l_sin, &v_sin, "the Peters–He sine influence matrix L̃ˢ")?;
 
@@ -182,22 +209,8 @@ pub fn peters_he_harmonics(
 /// −L̃⁻¹ (dL̃/dX) L̃⁻¹ V̂ dX/dμ + L̃⁻¹ dV̂/dμ, with dL̃/dX the multipliers'
 /// derivatives (d X^k/dX = k X^(k−1)) times Γ.
 pub fn peters_he_damping_slope(states: PetersHeStates, flow: &Flow) -> Result<Mat<f64>, String> {
-    let (max_harmonic, max_order) = match states {
-        PetersHeStates::Total(n) => {
-            let order = peters_he_totals()
-                .iter()
-                .position(|&t| t == n)
-                .ok_or_else(|| format!("Peters–He: {n} is not a state total of Table 3.1"))?
-                as u32;
-            (order, order)
-        }
-        PetersHeStates::Harmonics { harmonics, order } => (harmonics, order),
-    };
-    if max_order > PETERS_HE_MAX_ORDER || max_harmonic > max_order {
-        return Err(format!(
-            "Peters–He: no model with {max_harmonic} harmonics and radial power {max_order}"
-        ));
-    }
+    let (max_harmonic, max_order) = harmonics_and_order(states)?;
+    check_orders(max_harmonic, max_order)?;
     let fp = flow.parameters()?;
     let slopes = flow.slopes()?;
     let x = fp.skew_parameter;
@@ -215,43 +228,11 @@ pub fn peters_he_damping_slope(states: PetersHeStates, flow: &Flow) -> Result<Ma
                   cosine: bool,
                   what: &str|
      -> Result<Mat<f64>, String> {
-        let sign = |r: u32, m: u32| if cosine { 1.0 } else { -1.0 } * sign_pow(r.min(m));
-        let multiplier = |r: u32, m: u32| {
-            if cosine && r == 0 {
-                xp(m)
-            } else {
-                xp(m.abs_diff(r)) + sign(r, m) * xp(m + r)
-            }
-        };
-        let slope = |r: u32, m: u32| {
-            if cosine && r == 0 {
-                dxp(m)
-            } else {
-                dxp(m.abs_diff(r)) + sign(r, m) * dxp(m + r)
-            }
-        };
+        let multiplier = |r, m| skew_factor(cosine, r, m, xp);
         let l_inv = inverse_checked(&influence(pairs, gamma, multiplier), what)?;
-        let dl = influence(pairs, gamma, slope);
-        let v: Vec<f64> = pairs
-            .iter()
-            .map(|&(r, j)| {
-                if cosine && (r, j) == (0, 1) {
-                    fp.mean_state
-                } else {
-                    fp.mass_flow
-                }
-            })
-            .collect();
-        let dv: Vec<f64> = pairs
-            .iter()
-            .map(|&(r, j)| {
-                if cosine && (r, j) == (0, 1) {
-                    slopes.mean_state
-                } else {
-                    slopes.mass_flow
-                }
-            })
-            .collect();
+        let dl = influence(pairs, gamma, |r, m| skew_factor(cosine, r, m, dxp));
+        let v = state_weights(pairs, cosine, fp.mean_state, fp.mass_flow);
+        let dv = state_weights(pairs, cosine, slopes.mean_state, slopes.mass_flow);
         let p = &(&l_inv * &dl) * &l_inv;
         Ok(Mat::from_fn(pairs.len(), pairs.len(), |i, j| {
             -p[(i, j)] * v[j] * slopes.skew_parameter + l_inv[(i, j)] * dv[j]
