@@ -422,6 +422,22 @@ mod tests {
     use crate::case;
     use std::path::Path;
 
+    /// `scaled` is the nonzero block `direct` to 1e-13 of its largest entry.
+    fn assert_same_block(direct: &Mat<f64>, scaled: &Mat<f64>, block: impl std::fmt::Debug) {
+        let n = direct.nrows();
+        let big = (0..n)
+            .flat_map(|j| (0..n).map(move |i| (i, j)))
+            .map(|(i, j)| direct[(i, j)].abs())
+            .fold(0.0, f64::max);
+        assert!(big > 0.0, "{block:?}");
+        for j in 0..n {
+            for i in 0..n {
+                let d = (direct[(i, j)] - scaled[(i, j)]).abs() / big;
+                assert!(d < 1e-13, "{block:?} ({i}, {j}): {d:.2e}");
+            }
+        }
+    }
+
     const ALL: [Block; 22] = [
         Block::NoncirculatoryMassWw,
         Block::NoncirculatoryMassWt,
@@ -496,17 +512,7 @@ mod tests {
                     &[reference],
                     &mut sink,
                 );
-                let big = (0..n)
-                    .flat_map(|j| (0..n).map(move |i| (i, j)))
-                    .map(|(i, j)| direct[(i, j)].abs())
-                    .fold(0.0, f64::max);
-                assert!(big > 0.0, "{block:?}");
-                for j in 0..n {
-                    for i in 0..n {
-                        let d = (direct[(i, j)] - scaled[(i, j)]).abs() / big;
-                        assert!(d < 1e-13, "{block:?} ({i}, {j}): {d:.2e}");
-                    }
-                }
+                assert_same_block(&direct, &scaled, block);
             }
         }
     }
@@ -560,17 +566,7 @@ mod tests {
                     lag_terms: 0,
                 };
                 segment.add(0, block.kernel(), &reference, factor, &mut scaled, (0, 0));
-                let big = (0..n)
-                    .flat_map(|j| (0..n).map(move |i| (i, j)))
-                    .map(|(i, j)| direct[(i, j)].abs())
-                    .fold(0.0, f64::max);
-                assert!(big > 0.0, "{block:?}");
-                for j in 0..n {
-                    for i in 0..n {
-                        let d = (direct[(i, j)] - scaled[(i, j)]).abs() / big;
-                        assert!(d < 1e-13, "{block:?} ({i}, {j}): {d:.2e}");
-                    }
-                }
+                assert_same_block(&direct, &scaled, block);
             }
         }
     }
