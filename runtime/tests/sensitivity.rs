@@ -505,9 +505,29 @@ fn couch_forward_flight_peters_he_p_matches_central_differences_and_scaling() {
     check_some(&c, &s, &[Parameter::RotorSpeed, Parameter::AirDensity], 2);
 }
 
+/// Every parameter of the NREL 5 MW blade under Wagner, on a sweep narrowed
+/// about its flutter (27.24 rpm) and divergence (27.42 rpm) points, which
+/// must be those of the shipped sweep (10–40 rpm) to 1e-9: the checks cost
+/// four analyses per parameter, a fifth of the shipped sweep's.
 #[test]
 fn nrel_wagner_p_matches_central_differences_and_scaling() {
-    let s = check_all(&shipped("nrel-5mw.toml", &[]));
+    let whole = sensitivity::analyse(&shipped("nrel-5mw.toml", &[])).expect("the sensitivities");
+    let c = shipped(
+        "nrel-5mw.toml",
+        &["sweep.from=26.0", "sweep.to=28.5", "sweep.points=6"],
+    );
+    let s = check_all(&c);
+    let same = |a: f64, b: f64| (a - b).abs() <= 1e-9 * b;
+    assert!(
+        same(s.speed, whole.speed),
+        "{} against {}",
+        s.speed,
+        whole.speed
+    );
+    let (Some(d), Some(dw)) = (s.divergence, whole.divergence) else {
+        panic!("both sweeps have the divergence point");
+    };
+    assert!(same(d, dw), "{d} against {dw}");
     scaling_laws(&s);
 }
 
