@@ -507,8 +507,8 @@ fn couch_forward_flight_peters_he_p_matches_central_differences_and_scaling() {
 
 /// Every parameter of the NREL 5 MW blade under Wagner, on a sweep narrowed
 /// about its flutter (27.24 rpm) and divergence (27.42 rpm) points, which
-/// must be those of the shipped sweep (10–40 rpm) to 1e-9: the checks cost
-/// four analyses per parameter, a fifth of the shipped sweep's.
+/// must be those of the shipped sweep (10–40 rpm) to 1e-9: each of the four
+/// analyses per parameter solves 6 points instead of 31.
 #[test]
 fn nrel_wagner_p_matches_central_differences_and_scaling() {
     let whole = sensitivity::analyse(&shipped("nrel-5mw.toml", &[])).expect("the sensitivities");

@@ -17,8 +17,8 @@ use faer::{c64, Mat};
 /// Convergence of each mode's frequency: relative change 1e-9, 20 solves.
 /// The secant steps converge in at most 7 on every shipped and test case;
 /// an iteration still going at 20 cycles among roots (the NREL 5 MW blade's
-/// mode 3 turning overdamped at 39.25 rpm did 60, a third of that sweep's
-/// time), and the ranks then decide.
+/// mode 3, turning overdamped at 39.25 rpm, ran to the former 60: a quarter
+/// of that sweep's full solves, in one thread), and the ranks then decide.
 const SETTINGS: Iteration = Iteration {
     tolerance: 1e-9,
     max_iterations: 20,
