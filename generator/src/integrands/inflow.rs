@@ -1,0 +1,110 @@
+//! The dynamic-inflow blocks: a lifting line coupled to Pitt–Peters or
+//! Peters–He inflow states.
+
+use super::*;
+use Dof::{Flap as W, One as I, Torsion as T};
+
+/// A lifting line coupled to a dynamic-inflow model (sections 3.4, 3.5, 4.4,
+/// 4.5; eqs. 3-84..3-125, 3-132..3-168, 4-77..4-118, 4-124..4-156):
+/// λ = Σₙ zₙ φₙ(r̄) tₙ and
+/// p_n = fₙ tₙ/(ρV_ref²R²) ∫ L φₙ dr.
+pub(super) fn dynamic_inflow() -> Group {
+    let (rho, b, a) = (|| v("rho"), || v("b"), || v("a"));
+    let (vref, t, f) = (|| v("vref"), || v("t"), || v("f"));
+    let u = speed;
+    let u2 = || poly_mul(&u(), &u());
+    Group {
+        name: "dynamic_inflow",
+        doc: "Lift L = 2πρUb [ḣ + Uθ + b(½ − a)θ̇ − V_ref λ] coupled to the inflow states: \
+              the structure ← inflow columns and the inflow ← lift rows, one state at a time.",
+        inputs: vec![
+            ("rho", "air density ρ, kg/m³"),
+            ("b", "half chord b, m"),
+            ("a", "elastic axis a, half chords aft of mid-chord"),
+            ("u0", "U(x) = u₀ + u₁x: u₀, m/s"),
+            ("u1", "u₁, m/s"),
+            ("vref", "V_ref, m/s"),
+            ("t", "t_j = trig_j(ψ) of the column state"),
+            ("f", "f_i t_i/(ρV_ref²R²) of the row state"),
+        ],
+        series: vec![
+            (
+                "phi",
+                "φ(r̄(x)) of the state (the row state in the inflow rows), in x",
+            ),
+            (
+                "phi_col",
+                "φ(r̄(x)) of the column state (inflow ← inflow only), in x",
+            ),
+        ],
+        blocks: vec![
+            // D: eqs. 3-96..3-101, 3-145..3-148, 4-89..4-94, 4-137..4-140.
+            block(
+                "state_lift_w",
+                "D_W: ∫ −2πρ V_ref t_j U b φ_j W dr (the lift's −2πρUb V_ref λ).",
+                W,
+                I,
+                vec![
+                    term_scaled(u(), -2.0 * pi() * rho() * vref() * t() * b(), w(0), ONE)
+                        .series("phi"),
+                ],
+            ),
+            block(
+                "state_lift_t",
+                "D_Θ: ∫ 2πρ V_ref t_j U b² (½ + a) φ_j Θ dr.",
+                T,
+                I,
+                vec![term_scaled(
+                    u(),
+                    2.0 * pi() * rho() * vref() * t() * b() * b() * (0.5 + a()),
+                    th(0),
+                    ONE,
+                )
+                .series("phi")],
+            ),
+            // E: eqs. 3-107..3-112, 3-158..3-161, 4-100..4-105, 4-146..4-149.
+            block(
+                "forcing_velocity_w",
+                "C_z,W: ∫ −f_i 2πρ U b φ_i Wᵀ dr (ḣ).",
+                I,
+                W,
+                vec![term_scaled(u(), -f() * 2.0 * pi() * rho() * b(), ONE, w(0)).series("phi")],
+            ),
+            block(
+                "forcing_velocity_t",
+                "C_z,Θ: ∫ −f_i 2πρ U b²(½ − a) φ_i Θᵀ dr (θ̇).",
+                I,
+                T,
+                vec![term_scaled(
+                    u(),
+                    -f() * 2.0 * pi() * rho() * b() * b() * (0.5 - a()),
+                    ONE,
+                    th(0),
+                )
+                .series("phi")],
+            ),
+            // F: eqs. 3-113..3-116, 3-162..3-164, 4-106..4-109, 4-150..4-152.
+            block(
+                "forcing_displacement_t",
+                "K_z,Θ: ∫ −f_i 2πρ U² b φ_i Θᵀ dr (Uθ).",
+                I,
+                T,
+                vec![term_scaled(u2(), -f() * 2.0 * pi() * rho() * b(), ONE, th(0)).series("phi")],
+            ),
+            // G (V L⁻¹ or L̃⁻¹V̂ is added at run time): eqs. 3-117..3-125,
+            // 3-165..3-168, 4-110..4-118, 4-153..4-156; the product t_i t_j gives
+            // eq. 3-122 its sinψ cosψ.
+            block(
+                "forcing_inflow",
+                "G_z,ij += ∫ f_i 2πρ b V_ref t_j U φ_i φ_j dr (the lift of the inflow itself).",
+                I,
+                I,
+                vec![
+                    term_scaled(u(), f() * 2.0 * pi() * rho() * b() * vref() * t(), ONE, ONE)
+                        .series("phi")
+                        .series("phi_col"),
+                ],
+            ),
+        ],
+    }
+}

@@ -1,0 +1,330 @@
+//! The integrand definitions: every matrix block the runtime assembles from
+//! generated kernels, with its weights, signs and placement, written close to
+//! the theory's equation list.
+//!
+//! A block is a partition of one matrix (e.g. K_WW, the flap–flap part of the
+//! stiffness) and a sum of terms; a term is the span integral
+//! ∫ w(x) A⁽ᵃ⁾ B⁽ᵇ⁾ᵀ dr of two shape-function lists with a weight w that is a
+//! polynomial in x = (r − r_root)/L whose coefficients are constant on each
+//! station segment ([`Expr`] over named segment inputs). Section properties
+//! are constant on a segment, so each term is an exact combination of the
+//! segment's moments ([`crate::emit`]). Powers of x arise from r = r_root + L·x
+//! in the centrifugal terms and from U = u₀ + u₁x (eq. 4-30); the Peters–He
+//! shapes φ(r̄(x)) enter as run-time polynomials ([`Term::series`]).
+//!
+//! The emitter writes one typed function per block and derives the kernels
+//! from the blocks, so a block always has every kernel it needs: a missing
+//! one is a compile error of the generated crate, not a run-time panic.
+
+use crate::bases::Family;
+use std::ops::{Add, Div, Mul, Neg, Sub};
+
+/// A segment-constant scalar: an expression over the named inputs of a block
+/// group. Evaluated in f64 in exactly the order written (left to right).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Expr {
+    Input(&'static str),
+    Num(f64),
+    Pi,
+    Add(Box<Expr>, Box<Expr>),
+    Sub(Box<Expr>, Box<Expr>),
+    Mul(Box<Expr>, Box<Expr>),
+    Div(Box<Expr>, Box<Expr>),
+    Neg(Box<Expr>),
+}
+
+/// A named input.
+pub fn v(name: &'static str) -> Expr {
+    Expr::Input(name)
+}
+
+/// A number.
+pub fn n(x: f64) -> Expr {
+    Expr::Num(x)
+}
+
+/// π.
+pub fn pi() -> Expr {
+    Expr::Pi
+}
+
+macro_rules! binary {
+    ($tr:ident, $f:ident, $variant:ident) => {
+        impl $tr for Expr {
+            type Output = Expr;
+            fn $f(self, rhs: Expr) -> Expr {
+                Expr::$variant(Box::new(self), Box::new(rhs))
+            }
+        }
+        impl $tr<f64> for Expr {
+            type Output = Expr;
+            fn $f(self, rhs: f64) -> Expr {
+                Expr::$variant(Box::new(self), Box::new(Expr::Num(rhs)))
+            }
+        }
+        impl $tr<Expr> for f64 {
+            type Output = Expr;
+            fn $f(self, rhs: Expr) -> Expr {
+                Expr::$variant(Box::new(Expr::Num(self)), Box::new(rhs))
+            }
+        }
+    };
+}
+binary!(Add, add, Add);
+binary!(Sub, sub, Sub);
+binary!(Mul, mul, Mul);
+binary!(Div, div, Div);
+
+impl Neg for Expr {
+    type Output = Expr;
+    fn neg(self) -> Expr {
+        Expr::Neg(Box::new(self))
+    }
+}
+
+impl Expr {
+    /// Every input the expression reads.
+    pub fn inputs(&self, out: &mut Vec<&'static str>) {
+        match self {
+            Expr::Input(s) => out.push(s),
+            Expr::Num(_) | Expr::Pi => {}
+            Expr::Add(a, b) | Expr::Sub(a, b) | Expr::Mul(a, b) | Expr::Div(a, b) => {
+                a.inputs(out);
+                b.inputs(out);
+            }
+            Expr::Neg(a) => a.inputs(out),
+        }
+    }
+}
+
+/// A polynomial in x with segment-constant coefficients, lowest power first.
+pub type Poly = Vec<Expr>;
+
+/// U(x) = u₀ + u₁x.
+pub fn speed() -> Poly {
+    vec![v("u0"), v("u1")]
+}
+
+/// The product of two polynomials, coefficient k summed in ascending i as
+/// a plain convolution would (0 + a₀b_k + a₁b_{k−1} + …).
+pub fn poly_mul(a: &Poly, b: &Poly) -> Poly {
+    let mut out: Vec<Option<Expr>> = vec![None; a.len() + b.len() - 1];
+    for (i, x) in a.iter().enumerate() {
+        for (j, y) in b.iter().enumerate() {
+            let t = x.clone() * y.clone();
+            out[i + j] = Some(match out[i + j].take() {
+                None => t,
+                Some(s) => s + t,
+            });
+        }
+    }
+    out.into_iter().map(|e| e.expect("filled")).collect()
+}
+
+/// Which functions a block's rows or columns are: the flap functions W (nw of
+/// them, rows/columns 0.. of the structural matrices), the torsion functions Θ
+/// (nt, at nw..), the lag-state functions β (ng, at 0..) or the constant 1.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Dof {
+    Flap,
+    Torsion,
+    Lag,
+    One,
+}
+
+/// A shape-function list and its derivative order with respect to r.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Shape {
+    pub dof: Dof,
+    pub derivative: usize,
+}
+
+/// W⁽ᵈ⁾.
+pub fn w(derivative: usize) -> Shape {
+    Shape {
+        dof: Dof::Flap,
+        derivative,
+    }
+}
+/// Θ⁽ᵈ⁾.
+pub fn th(derivative: usize) -> Shape {
+    Shape {
+        dof: Dof::Torsion,
+        derivative,
+    }
+}
+/// β, the lag-state span functions (eqs. 3-42, 3-43).
+pub const BETA: Shape = Shape {
+    dof: Dof::Lag,
+    derivative: 0,
+};
+/// The constant 1.
+pub const ONE: Shape = Shape {
+    dof: Dof::One,
+    derivative: 0,
+};
+
+/// ∫ coef · (poly ⊛ series…)(x) · A Bᵀ dr.
+#[derive(Clone, Debug)]
+pub struct Term {
+    pub a: Shape,
+    pub b: Shape,
+    /// The x-polynomial part fixed by the theory.
+    pub poly: Poly,
+    /// Run-time polynomials in x (input slices), multiplied onto `poly`.
+    pub series: Vec<&'static str>,
+    /// A segment-constant factor applied after the polynomial products
+    /// (`None`: 1).
+    pub coef: Option<Expr>,
+}
+
+/// ∫ c · A Bᵀ dr.
+pub fn term(c: Expr, a: Shape, b: Shape) -> Term {
+    Term {
+        a,
+        b,
+        poly: vec![c],
+        series: Vec::new(),
+        coef: None,
+    }
+}
+
+/// ∫ p(x) · A Bᵀ dr.
+pub fn term_poly(p: Poly, a: Shape, b: Shape) -> Term {
+    Term {
+        a,
+        b,
+        poly: p,
+        series: Vec::new(),
+        coef: None,
+    }
+}
+
+/// ∫ c · p(x) · A Bᵀ dr (the coefficients p_k · c).
+pub fn term_scaled(p: Poly, c: Expr, a: Shape, b: Shape) -> Term {
+    Term {
+        a,
+        b,
+        poly: p,
+        series: Vec::new(),
+        coef: Some(c),
+    }
+}
+
+impl Term {
+    /// Multiplies the polynomial by the run-time polynomial `name`.
+    pub fn series(mut self, name: &'static str) -> Term {
+        self.series.push(name);
+        self
+    }
+}
+
+/// One matrix partition and its terms.
+#[derive(Clone, Debug)]
+pub struct Block {
+    /// Function name in the emitted group module.
+    pub name: &'static str,
+    /// What the block is, citing its equations.
+    pub doc: &'static str,
+    /// The row and column functions; the terms' shapes must belong to them
+    /// (a term may list them in either order: it is placed as A Bᵀ).
+    pub rows: Dof,
+    pub cols: Dof,
+    /// Also placed transposed (the symmetric partner, e.g. M_ΘW = M_WΘᵀ).
+    pub mirror: bool,
+    pub terms: Vec<Term>,
+}
+
+fn block(name: &'static str, doc: &'static str, rows: Dof, cols: Dof, terms: Vec<Term>) -> Block {
+    Block {
+        name,
+        doc,
+        rows,
+        cols,
+        mirror: false,
+        terms,
+    }
+}
+
+fn mirrored(mut b: Block) -> Block {
+    b.mirror = true;
+    b
+}
+
+/// A set of blocks sharing one input struct.
+#[derive(Clone, Debug)]
+pub struct Group {
+    /// Module name.
+    pub name: &'static str,
+    pub doc: &'static str,
+    /// Scalar inputs (name, doc).
+    pub inputs: Vec<(&'static str, &'static str)>,
+    /// Run-time polynomial inputs (name, doc): slices of coefficients in x.
+    pub series: Vec<(&'static str, &'static str)>,
+    pub blocks: Vec<Block>,
+}
+
+/// The shape-function sets a case can select: (name, flap W, torsion Θ, lag states β).
+pub fn basis_sets() -> Vec<(&'static str, Family, Family, Family)> {
+    use Family::*;
+    vec![
+        ("Monomial", R2Monomial, R1Monomial, R1Monomial), // wing, clamped blade (eqs. 3-8, 3-43)
+        ("MonomialHinged", R1Monomial, R1Monomial, R1Monomial), // hinged blade (eqs. 4-5, 4-34)
+        ("Legendre", R2Legendre, R1Legendre, R1Legendre),
+        ("LegendreHinged", R1Legendre, R1Legendre, R1Legendre),
+        (
+            "DuncanCantilever",
+            DuncanCantileverFlap,
+            DuncanTorsion,
+            R1Legendre,
+        ), // Galerkin, eqs. 2-2, 2-3
+        ("DuncanHinged", DuncanHingedFlap, DuncanTorsion, R1Legendre), // Galerkin, eqs. 2-4, 2-5
+    ]
+}
+
+mod inflow;
+mod strip;
+mod structure;
+
+use inflow::dynamic_inflow;
+use strip::{lifting_line, strip};
+use structure::structure;
+
+/// Every block group, in emission order.
+pub fn groups() -> Vec<Group> {
+    vec![structure(), strip(), lifting_line(), dynamic_inflow()]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn speed_squared_expands_as_a_convolution() {
+        let u2 = poly_mul(&speed(), &speed());
+        assert_eq!(u2.len(), 3);
+        assert_eq!(u2[0], v("u0") * v("u0"));
+        assert_eq!(u2[1], v("u0") * v("u1") + v("u1") * v("u0"));
+        assert_eq!(u2[2], v("u1") * v("u1"));
+    }
+
+    #[test]
+    fn every_block_is_placed_by_its_shapes_and_reads_declared_inputs() {
+        for g in groups() {
+            let declared: Vec<&str> = g.inputs.iter().chain(&g.series).map(|i| i.0).collect();
+            for b in &g.blocks {
+                assert!(!b.terms.is_empty(), "{}", b.name);
+                for t in &b.terms {
+                    assert_eq!((t.a.dof, t.b.dof), (b.rows, b.cols), "{}", b.name);
+                    let mut used = Vec::new();
+                    t.poly.iter().for_each(|e| e.inputs(&mut used));
+                    if let Some(c) = &t.coef {
+                        c.inputs(&mut used);
+                    }
+                    used.extend(&t.series);
+                    assert!(used.iter().all(|u| declared.contains(u)), "{}", b.name);
+                }
+            }
+        }
+    }
+}
