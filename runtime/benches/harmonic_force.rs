@@ -20,10 +20,10 @@ use std::path::PathBuf;
 
 fn force(c: &mut Criterion) {
     let runs = [
-        ("nrel-5mw.toml", Method::LoewyK),
-        ("nrel-5mw.toml", Method::TheodorsenPk),
-        ("couch.toml", Method::LoewyK),
-        ("couch.toml", Method::TheodorsenPk),
+        ("nrel-5mw.toml", Method::LOEWY_K),
+        ("nrel-5mw.toml", Method::THEODORSEN_PK),
+        ("couch.toml", Method::LOEWY_K),
+        ("couch.toml", Method::THEODORSEN_PK),
     ];
     let mut g = c.benchmark_group("harmonic_force");
     for (name, method) in runs {

@@ -40,7 +40,7 @@ fn bare_solve(problem: &FlutterProblem) -> impl Fn() -> usize {
             let a = aero.model(&structure, &at).and_then(|m| m.system_matrix());
             (Some(a.expect("a regular state matrix")), None)
         }
-        Theory::Harmonic(aero) if problem.settings.method == Method::TheodorsenPk => {
+        Theory::Harmonic(aero) if problem.settings.method == Method::THEODORSEN_PK => {
             // The p-k iterate's state matrix, aerodynamics frozen at ω₂.
             let w = problem.start.frequencies[1];
             let f = aero.force(w, &at);
@@ -69,18 +69,18 @@ fn bare_solve(problem: &FlutterProblem) -> impl Fn() -> usize {
 
 fn methods(c: &mut Criterion) {
     let runs = [
-        ("goland.toml", Method::TheodorsenK),
-        ("goland.toml", Method::TheodorsenPk),
-        ("goland.toml", Method::WagnerP),
-        ("goland.toml", Method::Peters2dP),
-        ("goland.toml", Method::PittPetersP),
-        ("goland.toml", Method::PetersHeP),
-        ("couch.toml", Method::LoewyK),
-        ("couch.toml", Method::TheodorsenK),
-        ("couch.toml", Method::TheodorsenPk),
-        ("couch.toml", Method::WagnerP),
-        ("couch.toml", Method::PittPetersP),
-        ("couch.toml", Method::PetersHeP),
+        ("goland.toml", Method::THEODORSEN_K),
+        ("goland.toml", Method::THEODORSEN_PK),
+        ("goland.toml", Method::WAGNER_P),
+        ("goland.toml", Method::PETERS_2D_P),
+        ("goland.toml", Method::PITT_PETERS_P),
+        ("goland.toml", Method::PETERS_HE_P),
+        ("couch.toml", Method::LOEWY_K),
+        ("couch.toml", Method::THEODORSEN_K),
+        ("couch.toml", Method::THEODORSEN_PK),
+        ("couch.toml", Method::WAGNER_P),
+        ("couch.toml", Method::PITT_PETERS_P),
+        ("couch.toml", Method::PETERS_HE_P),
     ];
     let mut g = c.benchmark_group("methods");
     g.sample_size(10);

@@ -268,8 +268,8 @@ mod tests {
     /// the flutter point, where both are exact (g = 0, σ = 0).
     #[test]
     fn modified_k_and_pk_agree_on_a_rotor() {
-        let k = flutter_speed(Method::TheodorsenK);
-        let pk = flutter_speed(Method::TheodorsenPk);
+        let k = flutter_speed(Method::THEODORSEN_K);
+        let pk = flutter_speed(Method::THEODORSEN_PK);
         assert!(
             (k / pk - 1.0).abs() < 1e-4,
             "modified k {k} vs p-k {pk} rad/s"

@@ -1,6 +1,6 @@
 //! The validated flutter problem: a structure along a sweep of operating
 //! points, one theory, one solver, and the modes tracking starts from. It
-//! holds the one `Method → (theory, solver)` factory; the executor
+//! holds the one factory of a method's (theory, solver) pair; the executor
 //! (`flutter::execute`) runs it.
 //!
 //! A wing is a blade at Ω = 0: an airspeed sweep is a sweep of U∞ at Ω = 0,
@@ -13,8 +13,9 @@ use crate::aero::deficiency::Deficiency;
 use crate::aero::dynamic_inflow::{InflowKind, InflowTheory};
 use crate::aero::finite_state::FiniteStateTheory;
 use crate::aero::strip::StripTheory;
+use crate::aero::transfer::TransferFunction;
 use crate::aero::{peters_2d, wagner, Theory};
-use crate::case::{FlutterSettings, Kind, Method, SweepVariable, TheorySettings};
+use crate::case::{FlutterSettings, Kind, SolverName, SweepVariable, TheorySettings};
 use crate::error::{AnalysisError, Error, InputError};
 use crate::modal::ModalBasis;
 use crate::model::Model;
@@ -105,7 +106,8 @@ fn rotating(s: &(Structure, Structure), omega: f64) -> Structure {
     }
 }
 
-/// The one factory: a method's theory and solver for a structure.
+/// The one factory: a method's theory and solver for a structure (the pair
+/// itself is checked by `case::Method::pair`).
 fn method<'a>(
     model: &'a Model<'a>,
     settings: &FlutterSettings,
@@ -142,13 +144,18 @@ fn method<'a>(
             inflow_ratio,
         } => inflow(InflowKind::PetersHe(states), inflow_ratio),
     };
-    let solver = match settings.method {
-        Method::TheodorsenK if !rotating => SolverKind::K,
-        Method::TheodorsenK | Method::LoewyK => SolverKind::ModifiedK,
-        Method::TheodorsenPk => SolverKind::Pk,
-        Method::WagnerP | Method::Peters2dP | Method::PittPetersP | Method::PetersHeP => {
-            SolverKind::P
-        }
+    let solver = match (settings.method.solver(), rotating) {
+        (SolverName::K, false) => SolverKind::K,
+        (SolverName::K, true) => SolverKind::ModifiedK,
+        (SolverName::Pk, _) => SolverKind::Pk,
+        (SolverName::P, _) => SolverKind::P,
+    };
+    // The harmonic solvers take a state-space theory through its transfer function.
+    let theory = match theory {
+        Theory::StateSpace(aero) if solver != SolverKind::P => Theory::Harmonic(Box::new(
+            TransferFunction::new(aero, Structure::zero(model.basis)),
+        )),
+        theory => theory,
     };
     Ok((theory, solver))
 }

@@ -35,8 +35,8 @@ const COARSE: [&str; 1] = ["sweep.points=41"];
 /// The k and p-k methods give the same flutter point within 0.1 %.
 #[test]
 fn k_and_pk_agree() {
-    let (uk, wk, mk) = first_flutter(&COARSE, Method::TheodorsenK, None);
-    let (up, wp, mp) = first_flutter(&COARSE, Method::TheodorsenPk, None);
+    let (uk, wk, mk) = first_flutter(&COARSE, Method::THEODORSEN_K, None);
+    let (up, wp, mp) = first_flutter(&COARSE, Method::THEODORSEN_PK, None);
     assert!(rel(uk, up).abs() < 1e-3, "k {uk} vs p-k {up} m/s");
     assert!(rel(wk, wp).abs() < 1e-3, "k {wk} vs p-k {wp} rad/s");
     assert_eq!(mk, mp);
@@ -47,7 +47,7 @@ fn k_and_pk_agree() {
 /// the table entry is not ours. Tolerance on our own figure: 0.1 %.
 #[test]
 fn theodorsen_goland_point_and_table_5_4() {
-    let (u, w, mode) = first_flutter(&COARSE, Method::TheodorsenK, None);
+    let (u, w, mode) = first_flutter(&COARSE, Method::THEODORSEN_K, None);
     assert!(
         rel(u, 146.794).abs() < 1e-3 && rel(w, 69.701).abs() < 1e-3,
         "{u} m/s, {w} rad/s"
@@ -60,7 +60,7 @@ fn theodorsen_goland_point_and_table_5_4() {
                 &format!("expansion.bending_terms={n}"),
                 &format!("expansion.torsion_terms={n}"),
             ],
-            Method::TheodorsenK,
+            Method::THEODORSEN_K,
             None,
         );
         assert!(rel(un, u).abs() < 1e-4, "{n} terms: {un} vs {u}");
@@ -75,8 +75,8 @@ fn theodorsen_goland_point_and_table_5_4() {
 /// 1.5 % (Jones is an approximation of the same C(k), within 1.5e-2).
 #[test]
 fn wagner_without_3d_correction_matches_theodorsen() {
-    let (ut, wt, _) = first_flutter(&COARSE, Method::TheodorsenK, None);
-    let (uw, ww, _) = first_flutter(&COARSE, Method::WagnerP, None);
+    let (ut, wt, _) = first_flutter(&COARSE, Method::THEODORSEN_K, None);
+    let (uw, ww, _) = first_flutter(&COARSE, Method::WAGNER_P, None);
     assert!(
         rel(uw, ut).abs() < 0.015 && rel(ww, wt).abs() < 0.015,
         "Wagner {uw} m/s {ww} rad/s vs Theodorsen {ut} {wt}"
@@ -86,8 +86,8 @@ fn wagner_without_3d_correction_matches_theodorsen() {
 /// Peters 2-D with 8 states gives the Theodorsen flutter point within 0.5 %.
 #[test]
 fn peters_2d_eight_states_matches_theodorsen() {
-    let (ut, wt, _) = first_flutter(&COARSE, Method::TheodorsenK, None);
-    let (up, wp, _) = first_flutter(&COARSE, Method::Peters2dP, Some(8));
+    let (ut, wt, _) = first_flutter(&COARSE, Method::THEODORSEN_K, None);
+    let (up, wp, _) = first_flutter(&COARSE, Method::PETERS_2D_P, Some(8));
     assert!(
         rel(up, ut).abs() < 0.005 && rel(wp, wt).abs() < 0.005,
         "Peters 2-D {up} m/s {wp} rad/s vs Theodorsen {ut} {wt}"
@@ -103,7 +103,7 @@ fn peters_2d_eight_states_matches_theodorsen() {
 fn wagner_with_3d_correction_against_table_5_4() {
     let (u, _, _) = first_flutter(
         &["sweep.points=41", "analysis.aspect_ratio=6.6667"],
-        Method::WagnerP,
+        Method::WAGNER_P,
         None,
     );
     assert!(rel(u, 168.8).abs() < 0.03, "{u} m/s vs Table 5.4 168.8");
@@ -118,8 +118,8 @@ fn wagner_with_3d_correction_against_table_5_4() {
 /// matrices are not the 3-state limit of its Peters–He ones (errata).
 #[test]
 fn peters_he_against_table_5_4() {
-    let (u6, _, _) = first_flutter(&COARSE, Method::PetersHeP, Some(6));
-    let (u10, _, _) = first_flutter(&COARSE, Method::PetersHeP, Some(10));
+    let (u6, _, _) = first_flutter(&COARSE, Method::PETERS_HE_P, Some(6));
+    let (u10, _, _) = first_flutter(&COARSE, Method::PETERS_HE_P, Some(10));
     assert!(
         rel(u6, 158.7).abs() < 0.01,
         "6 states: {u6} vs Table 5.4 158.7"
@@ -128,7 +128,7 @@ fn peters_he_against_table_5_4() {
         rel(u10, 181.8).abs() < 0.01,
         "10 states: {u10} vs Table 5.4 181.8"
     );
-    let (u28, _, _) = first_flutter(&COARSE, Method::PetersHeP, Some(28));
+    let (u28, _, _) = first_flutter(&COARSE, Method::PETERS_HE_P, Some(28));
     assert!(
         rel(u28, 172.1).abs() < 0.02,
         "28 states: {u28} vs Table 5.4 172.1"
@@ -142,7 +142,7 @@ fn peters_he_against_table_5_4() {
 fn refinement_matches_dense_sweep() {
     let run = |points: &str| {
         let case = load("goland.toml", &[points]);
-        analyse(&case, Method::WagnerP, None).unwrap()
+        analyse(&case, Method::WAGNER_P, None).unwrap()
     };
     let (coarse, dense) = (run("sweep.points=41"), run("sweep.points=401"));
     let (uc, ud) = (coarse.flutter[0].speed, dense.flutter[0].speed);
@@ -162,7 +162,7 @@ fn no_flutter_below_the_boundary() {
         "goland.toml",
         &["sweep.from=50", "sweep.to=120", "sweep.points=15"],
     );
-    let a = analyse(&case, Method::TheodorsenPk, None).unwrap();
+    let a = analyse(&case, Method::THEODORSEN_PK, None).unwrap();
     assert!(a.flutter.is_empty());
     assert_eq!(
         aeroflutter::report::flutter::summary(&a),
@@ -173,14 +173,14 @@ fn no_flutter_below_the_boundary() {
 /// Table 3.1 / 3.2: harmonics × order 3 × 3 is the 10-state set.
 #[test]
 fn peters_he_by_harmonics_and_order() {
-    let (u_total, w_total, _) = first_flutter(&COARSE, Method::PetersHeP, Some(10));
+    let (u_total, w_total, _) = first_flutter(&COARSE, Method::PETERS_HE_P, Some(10));
     let (u, w, _) = first_flutter(
         &[
             "sweep.points=41",
             "analysis.harmonics=3",
             "analysis.order=3",
         ],
-        Method::PetersHeP,
+        Method::PETERS_HE_P,
         None,
     );
     assert!(
@@ -196,7 +196,11 @@ fn peters_he_by_harmonics_and_order() {
 /// modes barely take part in the Goland wing's bending–torsion flutter.
 #[test]
 fn modal_reduction_converges_to_the_full_model() {
-    for method in [Method::TheodorsenK, Method::TheodorsenPk, Method::WagnerP] {
+    for method in [
+        Method::THEODORSEN_K,
+        Method::THEODORSEN_PK,
+        Method::WAGNER_P,
+    ] {
         let (full, w_full, _) = first_flutter(&COARSE, method, None);
         let (all, w_all, _) =
             first_flutter(&["sweep.points=41", "expansion.modes=16"], method, None);
@@ -227,7 +231,11 @@ fn modal_reduction_converges_to_the_full_model() {
 /// move; every crossing is refined to 1e-7).
 #[test]
 fn the_tracked_mode_count_is_a_setting() {
-    for method in [Method::TheodorsenK, Method::TheodorsenPk, Method::WagnerP] {
+    for method in [
+        Method::THEODORSEN_K,
+        Method::THEODORSEN_PK,
+        Method::WAGNER_P,
+    ] {
         let (u6, w6, mode) = first_flutter(&COARSE, method, None);
         for n in [2, 10] {
             let set = format!("analysis.tracked_modes={n}");
@@ -254,12 +262,12 @@ fn the_tracked_mode_count_is_a_setting() {
 /// undamped one: 146.79 → 149.67 m/s at g_s = 0.02, 151.07 at 0.03.
 #[test]
 fn structural_damping_raises_the_flutter_speed_alike_in_k_and_pk() {
-    let (u0, _, _) = first_flutter(&COARSE, Method::TheodorsenK, None);
+    let (u0, _, _) = first_flutter(&COARSE, Method::THEODORSEN_K, None);
     let mut previous = u0;
     for g in ["0.02", "0.03"] {
         let set = format!("structure.damping={g}");
-        let (uk, wk, _) = first_flutter(&["sweep.points=41", &set], Method::TheodorsenK, None);
-        let (up, wp, _) = first_flutter(&["sweep.points=41", &set], Method::TheodorsenPk, None);
+        let (uk, wk, _) = first_flutter(&["sweep.points=41", &set], Method::THEODORSEN_K, None);
+        let (up, wp, _) = first_flutter(&["sweep.points=41", &set], Method::THEODORSEN_PK, None);
         assert!(uk > previous * 1.005, "g_s = {g}: {uk} vs {previous}");
         assert!(
             rel(uk, up).abs() < 5e-3 && rel(wk, wp).abs() < 5e-3,
@@ -281,7 +289,11 @@ fn structural_damping_raises_the_flutter_speed_alike_in_k_and_pk() {
 #[test]
 fn per_mode_structural_damping_acts_on_its_modes() {
     let all = format!("structure.mode_damping=[{}]", ["0.03"; 16].join(","));
-    for method in [Method::TheodorsenK, Method::TheodorsenPk, Method::WagnerP] {
+    for method in [
+        Method::THEODORSEN_K,
+        Method::THEODORSEN_PK,
+        Method::WAGNER_P,
+    ] {
         let u = |sets: &[&str]| {
             let mut sets = sets.to_vec();
             sets.push("sweep.points=41");
@@ -307,8 +319,8 @@ fn per_mode_structural_damping_acts_on_its_modes() {
         assert!(uniform > 1.02 * undamped, "{name}: {uniform} vs {undamped}");
     }
     let torsion = ["structure.mode_damping=[0,0.03]", "sweep.points=41"];
-    let (uk, wk, _) = first_flutter(&torsion, Method::TheodorsenK, None);
-    let (up, wp, _) = first_flutter(&torsion, Method::TheodorsenPk, None);
+    let (uk, wk, _) = first_flutter(&torsion, Method::THEODORSEN_K, None);
+    let (up, wp, _) = first_flutter(&torsion, Method::THEODORSEN_PK, None);
     assert!(
         rel(uk, up).abs() < 1e-6 && rel(wk, wp).abs() < 1e-6,
         "k {uk}, p-k {up}"

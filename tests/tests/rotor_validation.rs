@@ -42,7 +42,7 @@ fn couch(method: Method, states: Option<usize>, sets: &[&str]) -> Option<(f64, f
 fn couch_loewy_matches_table_5_6() {
     for (m, ratio, freq) in [(0.25, 1.070, 109.3), (0.5, 1.142, 101.7)] {
         let (r, w) = couch(
-            Method::LoewyK,
+            Method::LOEWY_K,
             None,
             &[&format!("analysis.frequency_ratio={m}")],
         )
@@ -53,8 +53,8 @@ fn couch_loewy_matches_table_5_6() {
         );
         assert!(rel(w, freq).abs() < 0.08, "m = {m}: ω = {w:.2} vs {freq}");
     }
-    let low = couch(Method::LoewyK, None, &["analysis.frequency_ratio=0.25"]).map(|p| p.0);
-    let high = couch(Method::LoewyK, None, &["analysis.frequency_ratio=0.5"]).map(|p| p.0);
+    let low = couch(Method::LOEWY_K, None, &["analysis.frequency_ratio=0.25"]).map(|p| p.0);
+    let high = couch(Method::LOEWY_K, None, &["analysis.frequency_ratio=0.5"]).map(|p| p.0);
     assert!(
         low < high,
         "m = 0.25 flutters before m = 0.5, as Couch's and the thesis's results"
@@ -75,10 +75,10 @@ fn couch_loewy_matches_table_5_6() {
 #[test]
 fn couch_inflow_models_match_table_5_6() {
     let rows = [
-        (Method::PittPetersP, None, 1.126, 110.1),
-        (Method::PetersHeP, Some(6), 1.116, 111.8),
-        (Method::PetersHeP, Some(21), 1.089, 118.4),
-        (Method::PetersHeP, Some(45), 1.080, 124.5),
+        (Method::PITT_PETERS_P, None, 1.126, 110.1),
+        (Method::PETERS_HE_P, Some(6), 1.116, 111.8),
+        (Method::PETERS_HE_P, Some(21), 1.089, 118.4),
+        (Method::PETERS_HE_P, Some(45), 1.080, 124.5),
     ];
     let mut freqs = Vec::new();
     for (method, states, ratio, freq) in rows {
@@ -112,7 +112,7 @@ fn couch_inflow_models_match_table_5_6() {
 fn couch_peters_he_55_grazes_neutral_near_table_5_6() {
     let a = run(
         &load("couch.toml", &["sweep.points=31"]),
-        Method::PetersHeP,
+        Method::PETERS_HE_P,
         Some(55),
     );
     let b = &a.trace.branches[2];
@@ -143,9 +143,9 @@ fn couch_peters_he_55_grazes_neutral_near_table_5_6() {
 /// damping factor ½ − a).
 #[test]
 fn couch_wagner_agrees_with_theodorsen_not_table_5_6() {
-    let (wagner, _) = couch(Method::WagnerP, None, &[]).expect("Wagner flutter");
-    let (pk, _) = couch(Method::TheodorsenPk, None, &[]).expect("p-k flutter");
-    let (k, _) = couch(Method::TheodorsenK, None, &[]).expect("modified-k flutter");
+    let (wagner, _) = couch(Method::WAGNER_P, None, &[]).expect("Wagner flutter");
+    let (pk, _) = couch(Method::THEODORSEN_PK, None, &[]).expect("p-k flutter");
+    let (k, _) = couch(Method::THEODORSEN_K, None, &[]).expect("modified-k flutter");
     assert!(rel(k, pk).abs() < 1e-4, "modified k {k} vs p-k {pk}");
     assert!(
         rel(wagner, pk).abs() < 0.01,
@@ -153,7 +153,7 @@ fn couch_wagner_agrees_with_theodorsen_not_table_5_6() {
     );
     let a = run(
         &load("couch.toml", &["sweep.points=31"]),
-        Method::WagnerP,
+        Method::WAGNER_P,
         None,
     );
     let g = a.trace.branches[2]
@@ -188,8 +188,8 @@ fn nrel_matches_table_5_9() {
             })
             .expect("flutter")
     };
-    let wagner = first(Method::WagnerP, None);
-    let pk = first(Method::TheodorsenPk, None);
+    let wagner = first(Method::WAGNER_P, None);
+    let pk = first(Method::THEODORSEN_PK, None);
     assert!(
         rel(wagner.0, 25.17).abs() < 0.10 && rel(wagner.1, 6.64).abs() < 0.05,
         "Wagner {wagner:?}"
@@ -198,11 +198,11 @@ fn nrel_matches_table_5_9() {
         rel(wagner.0, pk.0).abs() < 0.01,
         "Wagner {wagner:?} vs Theodorsen p-k {pk:?}"
     );
-    let pp = first(Method::PittPetersP, None);
+    let pp = first(Method::PITT_PETERS_P, None);
     for (m, s, table) in [
-        (Method::PittPetersP, None, (21.57, 7.02)),
-        (Method::PetersHeP, Some(6), (21.55, 7.04)),
-        (Method::PetersHeP, Some(21), (21.53, 7.10)),
+        (Method::PITT_PETERS_P, None, (21.57, 7.02)),
+        (Method::PETERS_HE_P, Some(6), (21.55, 7.04)),
+        (Method::PETERS_HE_P, Some(21), (21.53, 7.10)),
     ] {
         let got = first(m, s);
         assert!(
@@ -232,12 +232,12 @@ fn nrel_loewy_with_distant_wake_is_theodorsen() {
         "nrel-5mw.toml",
         &["sweep.points=31", "analysis.inflow_ratio=10"],
     );
-    let loewy = run(&c, Method::LoewyK, None)
+    let loewy = run(&c, Method::LOEWY_K, None)
         .flutter
         .first()
         .map(|p| p.speed)
         .expect("Loewy flutter");
-    let theo = run(&c, Method::TheodorsenK, None)
+    let theo = run(&c, Method::THEODORSEN_K, None)
         .flutter
         .first()
         .map(|p| p.speed)
@@ -245,7 +245,7 @@ fn nrel_loewy_with_distant_wake_is_theodorsen() {
     assert!(rel(loewy, theo).abs() < 1e-6, "{loewy} vs {theo}");
     let resonant = run(
         &load("nrel-5mw.toml", &["sweep.points=31"]),
-        Method::LoewyK,
+        Method::LOEWY_K,
         None,
     );
     assert!(
@@ -273,15 +273,15 @@ fn forward_flight_matches_table_5_10() {
             .map(|p| rpm_to_rad_s(OMEGA0_RPM) * c.span.tip + p.speed)
             .expect("forward-flight flutter")
     };
-    let wagner = tip(Method::WagnerP, None);
+    let wagner = tip(Method::WAGNER_P, None);
     assert!(
         rel(wagner, 250.67).abs() < 0.03,
         "Wagner tip speed {wagner}"
     );
     for (m, s, table) in [
-        (Method::PittPetersP, None, 226.89),
-        (Method::PetersHeP, Some(6), 225.22),
-        (Method::PetersHeP, Some(21), 220.49),
+        (Method::PITT_PETERS_P, None, 226.89),
+        (Method::PETERS_HE_P, Some(6), 225.22),
+        (Method::PETERS_HE_P, Some(21), 220.49),
     ] {
         let t = tip(m, s);
         assert!(
@@ -294,11 +294,11 @@ fn forward_flight_matches_table_5_10() {
             "inflow models are more conservative than Wagner"
         );
     }
-    let hover = couch(Method::PittPetersP, None, &[])
+    let hover = couch(Method::PITT_PETERS_P, None, &[])
         .map(|p| rpm_to_rad_s(p.0 * OMEGA0_RPM) * c.span.tip)
         .expect("hover flutter");
     assert!(
-        rel(tip(Method::PittPetersP, None), hover).abs() < 0.01,
+        rel(tip(Method::PITT_PETERS_P, None), hover).abs() < 0.01,
         "forward-flight flutter at the hover flutter tip speed"
     );
 }
@@ -335,7 +335,7 @@ fn couch_with_cg(sets: &[&str]) -> Case {
 /// again (199 rpm): the trend is tested over 0 … 0.06 m.
 #[test]
 fn cg_moving_aft_shrinks_the_margin() {
-    for method in [Method::WagnerP, Method::PittPetersP] {
+    for method in [Method::WAGNER_P, Method::PITT_PETERS_P] {
         let mut last = f64::INFINITY;
         for x in [0.0, 0.02, 0.04, 0.06] {
             let a = run(
@@ -378,7 +378,7 @@ fn cg_moving_aft_shrinks_the_margin() {
         .map(|p| p.speed)
     };
     assert!(
-        at(Method::PittPetersP) < at(Method::WagnerP),
+        at(Method::PITT_PETERS_P) < at(Method::WAGNER_P),
         "inflow more conservative than Wagner"
     );
 }
@@ -389,7 +389,7 @@ fn cg_moving_aft_shrinks_the_margin() {
 /// passes it (flutter at a = −0.5, earlier at −0.4).
 #[test]
 fn shear_centre_aft_of_quarter_chord_destabilises() {
-    for method in [Method::WagnerP, Method::PittPetersP] {
+    for method in [Method::WAGNER_P, Method::PITT_PETERS_P] {
         let boundary = |a: f64| {
             run(
                 &couch_with_cg(&[

@@ -87,7 +87,7 @@ fn assert_trustworthy(a: &FlutterAnalysis, what: &str) {
 #[test]
 fn couch_clamped_at_axis_keeps_its_torsion_mode() {
     let c = data("couch-clamped-at-axis-segments.toml", &[]);
-    let a = run(&c, Method::LoewyK);
+    let a = run(&c, Method::LOEWY_K);
     assert_trustworthy(&a, "couch at axis, loewy-k");
     let f = a.flutter.first().expect("a flutter point");
     let omega0 = rpm_to_rad_s(203.0);
@@ -114,7 +114,7 @@ fn nrel_loewy_with_inflow_flutters_inside_the_range() {
     ] {
         let mut sets = vec!["analysis.inflow_ratio=0.05"];
         sets.extend_from_slice(terms);
-        let a = run(&load("nrel-5mw.toml", &sets), Method::LoewyK);
+        let a = run(&load("nrel-5mw.toml", &sets), Method::LOEWY_K);
         assert_trustworthy(&a, "nrel loewy-k λ = 0.05");
         let f = a
             .flutter
@@ -138,8 +138,8 @@ fn modified_k_and_pk_agree_on_a_blade_clamped_at_the_axis() {
         "couch.toml",
         &["structure.root=0", "sweep.from=100", "sweep.to=400"],
     );
-    let k = run(&c, Method::TheodorsenK);
-    let pk = run(&c, Method::TheodorsenPk);
+    let k = run(&c, Method::THEODORSEN_K);
+    let pk = run(&c, Method::THEODORSEN_PK);
     assert_trustworthy(&k, "couch at axis, modified k");
     assert_trustworthy(&pk, "couch at axis, p-k");
     let (a, b) = (&k.flutter[0], &pk.flutter[0]);
@@ -158,7 +158,11 @@ fn modified_k_and_pk_agree_on_a_blade_clamped_at_the_axis() {
 #[test]
 fn a_sweep_starting_above_the_boundary_says_so() {
     let c = load("goland.toml", &["sweep.from=200", "sweep.to=400"]);
-    for m in [Method::WagnerP, Method::TheodorsenPk, Method::TheodorsenK] {
+    for m in [
+        Method::WAGNER_P,
+        Method::THEODORSEN_PK,
+        Method::THEODORSEN_K,
+    ] {
         let a = run(&c, m);
         assert!(
             matches!(a.verdict, Verdict::UnstableAtStart { damping, .. } if damping > 0.1),
@@ -177,10 +181,13 @@ fn a_sweep_starting_above_the_boundary_says_so() {
 /// the sweep to 400 m/s, which holds both.
 #[test]
 fn a_wide_sweep_analyses_the_whole_range() {
-    let shipped = run(&load("goland.toml", &["sweep.to=400"]), Method::TheodorsenK);
+    let shipped = run(
+        &load("goland.toml", &["sweep.to=400"]),
+        Method::THEODORSEN_K,
+    );
     for to in ["1e7", "2e6"] {
         let set = format!("sweep.to={to}");
-        let a = run(&load("goland.toml", &[&set]), Method::TheodorsenK);
+        let a = run(&load("goland.toml", &[&set]), Method::THEODORSEN_K);
         assert!(
             rel(a.flutter[0].speed, shipped.flutter[0].speed).abs() < 1e-4,
             "{to}"
@@ -201,7 +208,7 @@ fn round_off_is_not_flutter() {
     for (name, density) in [("goland.toml", "1e-20"), ("couch.toml", "1e-300")] {
         let set = format!("air.density={density}");
         let c = load(name, &[&set]);
-        for m in [Method::PetersHeP, Method::WagnerP, Method::TheodorsenPk] {
+        for m in [Method::PETERS_HE_P, Method::WAGNER_P, Method::THEODORSEN_PK] {
             let a = run(&c, m);
             assert!(a.flutter.is_empty(), "{name} {}: {:?}", m.name(), a.flutter);
             assert!(
@@ -222,7 +229,7 @@ fn round_off_is_not_flutter() {
 fn a_dense_fluid_keeps_every_mode() {
     for density in ["1000", "1e6"] {
         let set = format!("air.density={density}");
-        let a = run(&load("goland.toml", &[&set]), Method::WagnerP);
+        let a = run(&load("goland.toml", &[&set]), Method::WAGNER_P);
         assert_trustworthy(&a, &set);
         for b in &a.trace.branches {
             assert!(b.roots[0].is_some(), "{set}: mode {} has no root", b.mode);
@@ -236,7 +243,7 @@ fn a_dense_fluid_keeps_every_mode() {
 /// rising); the gap is reported.
 #[test]
 fn an_overdamped_mode_is_reported_as_a_gap() {
-    let a = run(&data("hale-wing.toml", &[]), Method::TheodorsenPk);
+    let a = run(&data("hale-wing.toml", &[]), Method::THEODORSEN_PK);
     assert_trustworthy(&a, "hale p-k");
     let b = &a.trace.branches[0];
     let last = b
@@ -257,7 +264,11 @@ fn an_overdamped_mode_is_reported_as_a_gap() {
 /// memory is O(points × modes) numbers.
 #[test]
 fn stored_roots_hold_no_shapes() {
-    for m in [Method::TheodorsenK, Method::WagnerP, Method::TheodorsenPk] {
+    for m in [
+        Method::THEODORSEN_K,
+        Method::WAGNER_P,
+        Method::THEODORSEN_PK,
+    ] {
         let a = run(&load("goland.toml", &["sweep.points=41"]), m);
         assert!(a.trace.branches.iter().all(|b| b
             .roots
@@ -315,7 +326,7 @@ proptest! {
     fn random_blades_keep_distinct_reported_modes(text in random_blade()) {
         let c = case::parse(std::path::Path::new("random.toml"), &text, &[])
             .unwrap_or_else(|e| panic!("{e}\n{text}"));
-        for m in [Method::LoewyK, Method::TheodorsenPk, Method::WagnerP] {
+        for m in [Method::LOEWY_K, Method::THEODORSEN_PK, Method::WAGNER_P] {
             let a = run(&c, m);
             assert_trustworthy(&a, &format!("{}\n{text}", m.name()));
         }
@@ -357,8 +368,8 @@ proptest! {
     fn random_wings_pk_meets_the_k_method(text in random_wing()) {
         let c = case::parse(std::path::Path::new("random.toml"), &text, &[])
             .unwrap_or_else(|e| panic!("{e}\n{text}"));
-        let k = run(&c, Method::TheodorsenK);
-        let pk = run(&c, Method::TheodorsenPk);
+        let k = run(&c, Method::THEODORSEN_K);
+        let pk = run(&c, Method::THEODORSEN_PK);
         assert_trustworthy(&pk, &format!("p-k\n{text}"));
         match (k.flutter.first(), pk.flutter.first()) {
             (Some(a), Some(b)) => {
@@ -378,7 +389,7 @@ proptest! {
 #[test]
 fn failed_solves_are_reported_and_the_run_goes_on() {
     let c = load("goland.toml", &["air.density=1e150"]);
-    for m in [Method::TheodorsenK, Method::WagnerP] {
+    for m in [Method::THEODORSEN_K, Method::WAGNER_P] {
         let a = run(&c, m);
         assert!(
             a.warnings
@@ -389,7 +400,7 @@ fn failed_solves_are_reported_and_the_run_goes_on() {
             a.warnings
         );
     }
-    let a = run(&c, Method::WagnerP);
+    let a = run(&c, Method::WAGNER_P);
     assert!(
         matches!(a.verdict, Verdict::Incomplete { failed, points } if failed == points),
         "{:?}",

@@ -6,7 +6,8 @@
 //! [`HarmonicAero`]; time-domain theories (Wagner and Peters 2-D:
 //! [`finite_state`]; Pitt–Peters and Peters–He: [`dynamic_inflow`]) give a
 //! state-space augmentation, [`StateSpaceAero`]. Both take the operating
-//! point, so each theory serves a wing (Ω = 0) and a rotor blade alike.
+//! point, so each theory serves a wing (Ω = 0) and a rotor blade alike. A
+//! state-space theory's [`transfer`] function is a harmonic theory too.
 //! Solvers see only these traits, never the theory behind them.
 
 pub mod deficiency;
@@ -19,6 +20,7 @@ pub(crate) mod section_blocks;
 pub mod state_space;
 pub mod strip;
 pub mod theodorsen;
+pub mod transfer;
 pub mod wagner;
 
 pub use state_space::StateSpace;

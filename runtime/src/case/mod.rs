@@ -15,7 +15,7 @@ mod settings;
 mod validate;
 
 pub use locate::{locate, locate_line};
-pub use method::Method;
+pub use method::{Form, Method, Needs, SolverName, TheoryName, PAIRS, SOLVERS, THEORIES};
 pub use overrides::{check_numeric_key, parse_value, Override};
 pub(crate) use raw::RawCase;
 pub use settings::{
@@ -83,10 +83,15 @@ pub struct Expansion {
 
 /// The analysis keys, each checked on its own; [`FlutterSettings`] checks
 /// the rules between them and picks the ones the method reads.
-#[derive(Clone, Debug, PartialEq, Default)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Analysis {
-    /// `analysis.method`, default theodorsen-k.
+    /// The theory × solver pair: `analysis.method` (default theodorsen-k)
+    /// with `analysis.theory` and `analysis.solver` replacing its parts.
     pub method: Method,
+    /// The key that chose the theory (`analysis.theory` where it replaces
+    /// the method's theory, else `analysis.method`): the key of an error
+    /// about the theory's needs.
+    pub theory_key: &'static str,
     pub states: Option<usize>,
     /// Peters–He by harmonics × order (Table 3.1): the highest harmonic r and
     /// polynomial order j − 1; both or neither.
@@ -98,6 +103,24 @@ pub struct Analysis {
     pub forward_speed: Option<f64>,
     /// How many modes a flutter analysis tracks (default 6).
     pub tracked_modes: Option<usize>,
+}
+
+impl Default for Analysis {
+    /// theodorsen-k, every other key absent.
+    fn default() -> Analysis {
+        Analysis {
+            method: Method::default(),
+            theory_key: "analysis.method",
+            states: None,
+            harmonics: None,
+            order: None,
+            aspect_ratio: None,
+            inflow_ratio: None,
+            frequency_ratio: None,
+            forward_speed: None,
+            tracked_modes: None,
+        }
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, JsonSchema)]

@@ -4,8 +4,8 @@
 //! the reader enforces on single keys.
 
 use super::{
-    bad, first_line, BasisKind, ExpansionMethod, FlapRoot, Invalid, Method, SweepVariable,
-    MAX_TERMS,
+    bad, first_line, BasisKind, ExpansionMethod, FlapRoot, Invalid, Method, SolverName,
+    SweepVariable, TheoryName, MAX_TERMS, PAIRS, SOLVERS, THEORIES,
 };
 use schemars::{JsonSchema, Schema};
 use serde::Deserialize;
@@ -189,6 +189,12 @@ pub(super) struct RawAnalysis {
     /// Flutter method (default "theodorsen-k"; --method overrides).
     #[schemars(with = "Option<String>", transform = analysis_method)]
     pub(super) method: Option<Method>,
+    /// Aerodynamic theory (--theory overrides); replaces the method's.
+    #[schemars(with = "Option<String>", transform = analysis_theory)]
+    pub(super) theory: Option<TheoryName>,
+    /// Solver (--solver overrides); replaces the method's.
+    #[schemars(with = "Option<String>", transform = analysis_solver)]
+    pub(super) solver: Option<SolverName>,
     /// Inflow states (--states overrides): peters-he-p a Table 3.1 total 1,
     /// 3, 6, 10, 15, 21, 28, … (default 21); peters-2d-p 1 to 15 (default 8).
     #[schemars(range(min = 1))]
@@ -244,16 +250,46 @@ pub(super) struct RawSweep {
     pub(super) points: i64,
 }
 
-/// The schema of `analysis.method`: the methods and what each is.
+/// The schema of `analysis.method`: the shorthands and what each is.
 fn analysis_method(schema: &mut Schema) {
-    let names: Vec<&str> = Method::ALL.iter().map(|m| m.name()).collect();
-    let list = Method::ALL
+    let rows = PAIRS.iter().filter(|p| p.shorthand);
+    described(
+        schema,
+        "Flutter method, a shorthand for a theory and a solver (default \"theodorsen-k\"; --method overrides)",
+        rows.map(|p| (p.name, p.summary)),
+    );
+}
+
+/// The schema of `analysis.theory`: the theories and what each is.
+fn analysis_theory(schema: &mut Schema) {
+    described(
+        schema,
+        "Aerodynamic theory, replacing analysis.method's (--theory overrides); the solver is analysis.solver, else the method's where the pair exists, else the theory's shorthand's",
+        THEORIES.iter().map(|t| (t.name, t.summary)),
+    );
+}
+
+/// The schema of `analysis.solver`: the solvers and what each is.
+fn analysis_solver(schema: &mut Schema) {
+    let pairs = PAIRS
         .iter()
-        .map(|m| format!("\"{}\": {}", m.name(), m.summary()))
+        .filter(|p| !p.shorthand)
+        .map(|p| p.name)
         .collect::<Vec<_>>()
-        .join("; ");
-    let description =
-        format!("Flutter method (default \"theodorsen-k\"; --method overrides). {list}.");
+        .join(", ");
+    described(
+        schema,
+        &format!("Solver, replacing analysis.method's (--solver overrides); besides the shorthands' pairs: {pairs}"),
+        SOLVERS.iter().map(|s| (s.name, s.summary)),
+    );
+}
+
+/// An enum of names, described by a lead sentence and each name's summary.
+fn described<'a>(schema: &mut Schema, lead: &str, rows: impl Iterator<Item = (&'a str, &'a str)>) {
+    let (names, list): (Vec<&str>, Vec<String>) = rows
+        .map(|(name, summary)| (name, format!("\"{name}\": {summary}")))
+        .unzip();
+    let description = format!("{lead}. {}.", list.join("; "));
     schema.insert("enum".into(), names.into());
     schema.insert("description".into(), description.into());
 }

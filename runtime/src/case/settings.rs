@@ -6,7 +6,7 @@
 //! line when the key is in the file. Command-line options reach these keys
 //! as `--set` overrides, so one rule covers the file and the command line.
 
-use super::{Case, Kind, Method, Sweep, SweepVariable};
+use super::{Case, Kind, Method, Sweep, SweepVariable, TheoryName};
 use crate::error::InputError;
 use crate::operating::rpm_to_rad_s;
 
@@ -115,24 +115,25 @@ impl FlutterSettings {
                 0.0
             }
         };
-        let theory = match method {
-            Method::TheodorsenK | Method::TheodorsenPk => TheorySettings::Theodorsen,
-            Method::LoewyK => {
+        let theory = match method.theory() {
+            TheoryName::Theodorsen => TheorySettings::Theodorsen,
+            TheoryName::Loewy => {
+                let name = method.name();
                 if !rotor {
-                    return Err(bad("analysis.method", "loewy-k applies to a rotor (structure.kind = \"rotor\"): Loewy's returning wake needs a rotor speed".into()));
+                    return Err(bad(a.theory_key, format!("{name} applies to a rotor (structure.kind = \"rotor\"): Loewy's returning wake needs a rotor speed")));
                 }
                 if sweep.variable == SweepVariable::ForwardSpeed || forward_speed != 0.0 {
-                    return Err(bad("analysis.method", "loewy-k applies to hover only (section 4.2): sweep the rotor speed with analysis.forward_speed = 0".into()));
+                    return Err(bad(a.theory_key, format!("{name} applies to hover only (section 4.2): sweep the rotor speed with analysis.forward_speed = 0")));
                 }
                 TheorySettings::Loewy {
                     inflow_ratio,
                     frequency_ratio: a.frequency_ratio,
                 }
             }
-            Method::WagnerP => TheorySettings::Wagner {
+            TheoryName::Wagner => TheorySettings::Wagner {
                 aspect_ratio: a.aspect_ratio,
             },
-            Method::Peters2dP => {
+            TheoryName::Peters2d => {
                 let n = a.states.unwrap_or(PETERS_2D_DEFAULT_STATES);
                 if n > PETERS_2D_MAX_STATES {
                     return Err(bad(
@@ -142,8 +143,8 @@ impl FlutterSettings {
                 }
                 TheorySettings::Peters2d { states: n }
             }
-            Method::PittPetersP => TheorySettings::PittPeters { inflow_ratio },
-            Method::PetersHeP => {
+            TheoryName::PittPeters => TheorySettings::PittPeters { inflow_ratio },
+            TheoryName::PetersHe => {
                 let states = match (a.harmonics, a.order) {
                     (Some(harmonics), Some(order)) => {
                         if a.states.is_some() {

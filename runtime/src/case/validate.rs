@@ -3,8 +3,8 @@
 
 use super::raw::{RawCase, RawKind};
 use super::{
-    bad, Analysis, BasisKind, Case, Expansion, ExpansionMethod, FlapRoot, Invalid, Kind, Sweep,
-    SweepVariable, MAX_TERMS,
+    bad, Analysis, BasisKind, Case, Expansion, ExpansionMethod, FlapRoot, Invalid, Kind, Method,
+    Sweep, SweepVariable, MAX_TERMS,
 };
 use std::path::Path;
 
@@ -235,8 +235,23 @@ pub(super) fn validate(path: &Path, raw: RawCase) -> Result<Case, Invalid> {
             if let Some(v) = a.forward_speed {
                 non_negative("analysis.forward_speed", v)?;
             }
+            let key = if a.solver.is_some() {
+                "analysis.solver"
+            } else {
+                "analysis.theory"
+            };
+            let method = Method::resolve(a.method.unwrap_or_default(), a.theory, a.solver)
+                .map_err(|why| bad(key, why))?;
             Analysis {
-                method: a.method.unwrap_or_default(),
+                method,
+                theory_key: if a
+                    .theory
+                    .is_some_and(|t| t != a.method.unwrap_or_default().theory())
+                {
+                    "analysis.theory"
+                } else {
+                    "analysis.method"
+                },
                 states,
                 harmonics,
                 order,

@@ -1,7 +1,7 @@
 //! The command line's arguments (clap), and the case-key overrides its method
 //! options stand for.
 
-use aeroflutter::case::{Case, Override};
+use aeroflutter::case::{Case, Method, Override, PAIRS, SOLVERS, THEORIES};
 use aeroflutter::error::Error;
 use clap::{ArgGroup, Args, Parser, Subcommand};
 use std::path::{Path, PathBuf};
@@ -34,12 +34,18 @@ pub(crate) struct Common {
     pub(crate) json: bool,
 }
 
-/// The method options of `flutter` and `sweep`.
+/// The method options of `flutter`, `sweep` and `sensitivity`.
 #[derive(Args, Clone)]
 pub(crate) struct MethodArgs {
-    /// Analysis method (default: analysis.method of the case, else theodorsen-k).
+    /// Analysis method, a shorthand for a theory and a solver (default: analysis.method of the case, else theodorsen-k).
     #[arg(long)]
     pub(crate) method: Option<String>,
+    /// Aerodynamic theory, replacing the method's (one of the theories below; default: analysis.theory).
+    #[arg(long)]
+    pub(crate) theory: Option<String>,
+    /// Solver, replacing the method's: k, p-k or p (default: analysis.solver).
+    #[arg(long)]
+    pub(crate) solver: Option<String>,
     /// Inflow states, for the methods that have them.
     #[arg(long, allow_negative_numbers = true)]
     pub(crate) states: Option<i64>,
@@ -53,15 +59,28 @@ impl MethodArgs {
     /// precedence rule: an option beats the file), each with its name.
     pub(crate) fn overrides(&self, file: &Path) -> Result<Vec<(&'static str, Override)>, Error> {
         let mut out = Vec::new();
+        let mut set = |option, key: &str, value: &str| {
+            let value = toml::Value::String(value.to_string());
+            let key = key.into();
+            out.push((option, Override { key, value }));
+        };
         if let Some(m) = &self.method {
-            let value = toml::Value::String(m.clone());
-            out.push((
-                "--method",
-                Override {
-                    key: "analysis.method".into(),
-                    value,
-                },
-            ));
+            set("--method", "analysis.method", m);
+            // The option beats the case's theory and solver too.
+            if let Some(m) = Method::shorthands().find(|s| s.name() == m) {
+                if self.theory.is_none() {
+                    set("--method", "analysis.theory", m.theory().entry().name);
+                }
+                if self.solver.is_none() {
+                    set("--method", "analysis.solver", m.solver().entry().name);
+                }
+            }
+        }
+        if let Some(t) = &self.theory {
+            set("--theory", "analysis.theory", t);
+        }
+        if let Some(s) = &self.solver {
+            set("--solver", "analysis.solver", s);
         }
         let counts = [
             ("--states", "analysis.states", self.states),
@@ -143,7 +162,7 @@ pub(crate) enum Command {
     },
     /// Flutter boundary: damping and frequency of every mode across the sweep (V-g, V-ω).
     #[command(
-        after_help = "Methods:\n  theodorsen-k    Theodorsen strip theory, k method (V-g); on a rotor the modified k method; g meaningful only at g = 0\n  theodorsen-pk   Theodorsen strip theory, p-k method (NASTRAN PK); damping meaningful at every speed\n  loewy-k         Loewy's returning wake C(k, h, m), modified k method; rotor in hover (analysis.frequency_ratio, analysis.inflow_ratio)\n  wagner-p        Wagner's function, Jones's two lag states, p method; analysis.aspect_ratio adds the 3-D lift slope of eq. 2-15\n  pitt-peters-p   Pitt-Peters 3-state dynamic inflow, one blade frozen at 90° azimuth, p method\n  peters-he-p     Peters-He finite-state wake, one blade frozen at 90° azimuth, p method; --states a Table 3.1 total (default 21);\n                  on a frozen single blade the boundary need not converge as states are added\n  peters-2d-p     Peters' 2-D finite-state inflow, p method; --states 1..15, most accurate at 8 to 10 (default 8)\n\nExamples:\n  aeroflutter flutter cases/goland.toml --method theodorsen-pk --plot goland-vg.svg --csv goland.csv\n  aeroflutter flutter cases/couch.toml --method loewy-k --set analysis.frequency_ratio=0.5"
+        after_help = flutter_help()
     )]
     Flutter {
         #[command(flatten)]
@@ -188,7 +207,7 @@ pub(crate) enum Command {
         #[arg(long, value_name = "K/N", allow_hyphen_values = true)]
         shard: Option<String>,
         /// Join the JSON of every shard of one sweep (no case file).
-        #[arg(long, value_name = "SHARD.json", num_args = 1.., conflicts_with_all = ["case", "set", "shard", "plot", "method", "states", "tracked_modes"])]
+        #[arg(long, value_name = "SHARD.json", num_args = 1.., conflicts_with_all = ["case", "set", "shard", "plot", "method", "theory", "solver", "states", "tracked_modes"])]
         merge: Vec<PathBuf>,
     },
     /// Flutter sensitivities: the derivative of the flutter (and divergence) point with respect to every section property of every segment.
@@ -351,4 +370,33 @@ impl Command {
             Command::Init { .. } | Command::Schema | Command::Import(_) => None,
         }
     }
+}
+
+/// The methods, theories and solvers of the method table, one line each.
+fn methods_help() -> String {
+    let width = PAIRS.iter().map(|p| p.name.len()).max().unwrap_or(0) + 2;
+    let line = |name: &str, summary: &str| format!("  {name:width$}{summary}\n");
+    let mut out = String::from(
+        "Methods (--method takes the shorthands; every pair T+S by --theory T --solver S):\n",
+    );
+    for p in &PAIRS {
+        out += &line(p.name, p.summary);
+    }
+    out += "\nTheories (--theory):\n";
+    for t in &THEORIES {
+        out += &line(t.name, t.summary);
+    }
+    out += "\nSolvers (--solver):\n";
+    for s in &SOLVERS {
+        out += &line(s.name, s.summary);
+    }
+    out
+}
+
+/// `flutter --help`'s text after the options.
+fn flutter_help() -> String {
+    methods_help()
+        + "\nExamples:\n  aeroflutter flutter cases/goland.toml --method theodorsen-pk --plot goland-vg.svg --csv goland.csv\n  \
+           aeroflutter flutter cases/couch.toml --method loewy-k --set analysis.frequency_ratio=0.5\n  \
+           aeroflutter flutter cases/couch.toml --solver p-k"
 }

@@ -31,7 +31,10 @@ use crate::aero::dynamic_inflow::{InflowKind, InflowTheory};
 use crate::aero::finite_state::{SectionStates, DEGREES};
 use crate::aero::section_blocks::{self, SectionInput};
 use crate::aero::{peters_2d, wagner, StateSpace, Theory};
-use crate::case::{Case, FlutterSettings, Kind, Method, SweepVariable, TheorySettings};
+use crate::case::{
+    Case, FlutterSettings, Form, Kind, Method, SolverName, SweepVariable, TheoryName,
+    TheorySettings,
+};
 use crate::error::{AnalysisError, Error, InputError};
 use crate::flutter::{self, FlutterAnalysis};
 use crate::model::Model;
@@ -261,6 +264,25 @@ enum Support {
 /// blades, and loewy-k (hover); no structural damping. Bad input otherwise.
 fn supported(case: &Case, settings: &FlutterSettings) -> Result<Support, InputError> {
     let refuse = |key: &str, why: String| InputError::new(&case.file, Some(key), None, why);
+    let method = settings.method;
+    let form = method.theory().entry().form;
+    let differentiated = match method.solver() {
+        SolverName::P => true,
+        SolverName::K => true,
+        SolverName::Pk => method.theory() == TheoryName::Theodorsen,
+    };
+    if !differentiated || form == Form::StateSpace && method.solver() != SolverName::P {
+        let same = Method::shorthands()
+            .find(|m| m.theory() == method.theory())
+            .map_or("", Method::name);
+        return Err(refuse(
+            "analysis.solver",
+            format!(
+                "{} has no sensitivities yet; {same} has them, and the same flutter point",
+                method.name()
+            ),
+        ));
+    }
     let support = match settings.theory {
         TheorySettings::Wagner { aspect_ratio } => {
             Support::StateSpace(wagner::jones_states(aspect_ratio))

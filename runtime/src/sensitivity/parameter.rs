@@ -1,7 +1,7 @@
 //! The inputs a flutter point is differentiated with respect to: a section
 //! property of one segment, or a scalar key of the case.
 
-use crate::case::{Case, Kind, Method, SweepVariable};
+use crate::case::{Case, Kind, SweepVariable, TheoryName};
 use crate::structure::StructuralProperty;
 
 /// A section property of a segment.
@@ -169,13 +169,17 @@ impl Parameter {
         out.push(Parameter::AirDensity);
         let rotor = matches!(case.kind, Kind::Rotor { .. });
         match case.sweep.map(|s| s.variable) {
-            Some(SweepVariable::RotorSpeed) if rotor && case.analysis.method != Method::LoewyK => {
+            Some(SweepVariable::RotorSpeed)
+                if rotor && case.analysis.method.theory() != TheoryName::Loewy =>
+            {
                 out.push(Parameter::ForwardSpeed)
             }
             Some(SweepVariable::ForwardSpeed) if rotor => out.push(Parameter::RotorSpeed),
             _ => {}
         }
-        if case.analysis.method == Method::WagnerP && case.analysis.aspect_ratio.is_some() {
+        if case.analysis.method.theory() == TheoryName::Wagner
+            && case.analysis.aspect_ratio.is_some()
+        {
             out.push(Parameter::AspectRatio);
         }
         out
