@@ -86,6 +86,46 @@ mod tests {
         );
     }
 
+    /// analysis.method, analysis.theory and analysis.solver list the names
+    /// of the method table (case/method.rs), each with its summary.
+    #[test]
+    fn method_keys_are_the_method_table() {
+        use crate::case::{PAIRS, SOLVERS, THEORIES};
+        let s = case_schema();
+        let keys = &s["$defs"]["Analysis"]["properties"];
+        let shorthands = PAIRS.iter().filter(|p| p.shorthand);
+        for (key, rows) in [
+            (
+                "method",
+                shorthands.map(|p| (p.name, p.summary)).collect::<Vec<_>>(),
+            ),
+            (
+                "theory",
+                THEORIES.iter().map(|t| (t.name, t.summary)).collect(),
+            ),
+            (
+                "solver",
+                SOLVERS.iter().map(|t| (t.name, t.summary)).collect(),
+            ),
+        ] {
+            let names: Vec<&str> = rows.iter().map(|r| r.0).collect();
+            assert_eq!(keys[key]["enum"], serde_json::json!(names), "{key}");
+            let description = keys[key]["description"].as_str().expect("a description");
+            for (name, summary) in rows {
+                assert!(
+                    description.contains(&format!("\"{name}\": {summary}")),
+                    "{key}: {name}"
+                );
+            }
+        }
+        let text = "[structure]\nkind = \"wing\"\n";
+        let with = |k: &str| format!("{text}[analysis]\n{k}\n");
+        assert!(errors_of(&with("theory = \"loewy\""))
+            .iter()
+            .all(|e| !e.contains("theory")));
+        assert!(!errors_of(&with("solver = \"q\"")).is_empty());
+    }
+
     #[test]
     fn shipped_cases_and_templates_validate() {
         let cases = Path::new(env!("CARGO_MANIFEST_DIR")).join("../cases");
@@ -101,7 +141,23 @@ mod tests {
                 )
             })
             .collect();
-        assert!(files.len() >= 4, "the shipped cases are found");
+        files.sort();
+        let names: Vec<&str> = files
+            .iter()
+            .map(|(p, _)| p.rsplit('/').next().unwrap_or(p))
+            .collect();
+        assert_eq!(
+            names,
+            [
+                "couch-forward-flight.toml",
+                "couch.toml",
+                "goland-rotating.toml",
+                "goland.toml",
+                "iea-15mw.toml",
+                "nrel-5mw.toml"
+            ],
+            "the shipped cases are the ones found"
+        );
         files.push(("wing template".into(), crate::templates::WING.into()));
         files.push(("rotor template".into(), crate::templates::ROTOR.into()));
         for (name, text) in &files {

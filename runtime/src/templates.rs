@@ -16,6 +16,8 @@ mod tests {
     use crate::operating::rpm_to_rad_s;
     use std::path::Path;
 
+    /// The wing template is the shipped Goland case (cases/goland.toml) with
+    /// its comments: it flutters at the case's point, bit for bit.
     #[test]
     fn wing_template_parses_and_flutters() {
         let case =
@@ -26,10 +28,13 @@ mod tests {
             .flutter
             .first()
             .expect("the Goland data flutter inside the template's sweep");
-        assert!(
-            p.speed > 50.0 && p.speed < 250.0,
-            "flutter at {} m/s",
-            p.speed
+        let goland = Path::new(env!("CARGO_MANIFEST_DIR")).join("../cases/goland.toml");
+        let shipped = case::load(&goland, &[]).expect("the shipped Goland case");
+        let want = flutter::analyse(&shipped).expect("the shipped case runs");
+        let want = want.flutter.first().expect("the shipped case flutters");
+        assert_eq!(
+            (p.speed, p.frequency, p.mode),
+            (want.speed, want.frequency, want.mode)
         );
     }
 

@@ -1,6 +1,8 @@
-//! The module graph of the library (DESIGN.md, "Data flows one way"): no two
-//! top-level modules of `runtime/src` import each other. A module's imports
-//! are the `crate::<module>` paths in its file or folder (tests included).
+//! The module graph of the library (docs/design.md, "Data flows one way"):
+//! the top-level modules of `runtime/src` import each other without a cycle
+//! (no two import each other, and no longer loop either). A module's imports
+//! are the `crate::<module>` paths in its file or folder, grouped ones
+//! (`crate::{a, b::c}`) included (tests included).
 //! Print the graph with `cargo test --release -p aeroflutter --test
 //! architecture -- --nocapture`.
 
@@ -23,6 +25,45 @@ fn sources(path: &Path, out: &mut Vec<PathBuf>) {
     }
 }
 
+/// The top-level modules a source names: `crate::<module>` and each
+/// top-level name of a group `crate::{a, b::c, …}`.
+fn imports(text: &str) -> BTreeSet<String> {
+    let ident = |s: &str| -> String {
+        s.trim_start()
+            .chars()
+            .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
+            .collect()
+    };
+    let mut out = BTreeSet::new();
+    for (i, _) in text.match_indices("crate::") {
+        let rest = &text[i + "crate::".len()..];
+        if let Some(group) = rest.strip_prefix('{') {
+            // The names at depth one of the braces.
+            let mut depth = 1;
+            let mut start = 0;
+            for (j, c) in group.char_indices() {
+                match c {
+                    '{' => depth += 1,
+                    '}' => depth -= 1,
+                    ',' if depth == 1 => {
+                        out.insert(ident(&group[start..j]));
+                        start = j + 1;
+                    }
+                    _ => {}
+                }
+                if depth == 0 {
+                    out.insert(ident(&group[start..j]));
+                    break;
+                }
+            }
+        } else {
+            out.insert(ident(rest));
+        }
+    }
+    out.retain(|m| !m.is_empty() && m != "self");
+    out
+}
+
 /// The top-level modules each top-level module names as `crate::<module>`.
 fn graph() -> BTreeMap<String, BTreeSet<String>> {
     let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
@@ -43,16 +84,7 @@ fn graph() -> BTreeMap<String, BTreeSet<String>> {
         let mut uses: BTreeSet<String> = BTreeSet::new();
         for f in files {
             let text = std::fs::read_to_string(&f).expect("a readable source");
-            for (i, _) in text.match_indices("crate::") {
-                let rest = &text[i + "crate::".len()..];
-                let module: String = rest
-                    .chars()
-                    .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
-                    .collect();
-                if !module.is_empty() && module != name {
-                    uses.insert(module);
-                }
-            }
+            uses.extend(imports(&text).into_iter().filter(|m| *m != name));
         }
         graph.entry(name).or_insert_with(BTreeSet::new).extend(uses);
     }
@@ -82,4 +114,63 @@ fn no_two_modules_import_each_other() {
         "modules importing each other: {mutual:?}"
     );
     assert!(g.contains_key("problem") && g["flutter"].contains("problem"));
+}
+
+/// A cycle of the graph (its modules in order, the first repeated at the
+/// end), found by depth-first search, or None.
+fn cycle(g: &BTreeMap<String, BTreeSet<String>>) -> Option<Vec<String>> {
+    fn visit(
+        g: &BTreeMap<String, BTreeSet<String>>,
+        m: &str,
+        path: &mut Vec<String>,
+        done: &mut BTreeSet<String>,
+    ) -> Option<Vec<String>> {
+        if let Some(at) = path.iter().position(|p| p == m) {
+            let mut c = path[at..].to_vec();
+            c.push(m.to_string());
+            return Some(c);
+        }
+        if done.contains(m) {
+            return None;
+        }
+        path.push(m.to_string());
+        for next in g.get(m).into_iter().flatten() {
+            if let Some(c) = visit(g, next, path, done) {
+                return Some(c);
+            }
+        }
+        path.pop();
+        done.insert(m.to_string());
+        None
+    }
+    let mut done = BTreeSet::new();
+    g.keys()
+        .find_map(|m| visit(g, m, &mut Vec::new(), &mut done))
+}
+
+#[test]
+fn the_module_graph_has_no_cycle() {
+    let g = graph();
+    if let Some(c) = cycle(&g) {
+        panic!(
+            "the modules import each other in a cycle: {}",
+            c.join(" -> ")
+        );
+    }
+}
+
+/// The check finds a loop of three (which no pair check sees) and reads
+/// grouped imports.
+#[test]
+fn the_cycle_check_sees_loops_and_groups() {
+    let uses = imports("use crate::{aero::x, case::{A, B}, self};\nuse crate::model::M;");
+    let want: BTreeSet<String> = ["aero", "case", "model"].map(String::from).into();
+    assert_eq!(uses, want);
+    let mut g: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
+    for (a, b) in [("a", "b"), ("b", "c"), ("c", "a"), ("c", "d")] {
+        g.entry(a.into()).or_default().insert(b.into());
+    }
+    assert_eq!(cycle(&g).map(|c| c.join(" ")), Some("a b c a".into()));
+    g.get_mut("c").map(|u| u.remove("a"));
+    assert_eq!(cycle(&g), None);
 }

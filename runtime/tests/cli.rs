@@ -1,4 +1,4 @@
-//! The command line: its contract (DESIGN.md), outputs and errors.
+//! The command line: its contract (docs/design.md), outputs and errors.
 
 mod common;
 

@@ -24,7 +24,15 @@ fn a_point_solved_again_repeats_no_solve() {
     let p = parameters[parameters.len() / 2];
     let first = solver.roots(p, None).expect("roots");
     let spent = solves();
-    assert!(spent > 0);
+    // Without a hint each tracked mode starts at its own natural frequency
+    // (distinct ones): at least one full solve each; and each iterates at
+    // most the modified k method's budget of 40.
+    let modes = problem.start.frequencies.len();
+    assert_eq!(modes, 6, "the default tracked modes");
+    assert!(
+        (modes..=40 * modes).contains(&spent),
+        "{spent} full solves for {modes} modes"
+    );
     assert_eq!(solver.roots(p, None).expect("roots"), first);
     assert_eq!(solves(), spent, "the repeated point solved again");
     let fresh = problem.root_solver().expect("a solver");

@@ -116,7 +116,7 @@ impl MotionDeficiency {
     /// db of the section's half chord and dm (see
     /// [`Deficiency::frequency_ratio_increment`]): Theodorsen's dC/dk dk, or
     /// Loewy's ∂C/∂k dk + ∂C/∂h dh + ∂C/∂m dm with dh = −h db/b, since
-    /// h = 2πλR/(bQ) ([`loewy::loewy_slope`]).
+    /// h = 2πλR/(bQ) ([`loewy::WakePhase::deficiency_slope`]).
     pub fn increment(&self, k: f64, section: &Section, dk: f64, db: f64, dm: f64) -> c64 {
         match *self {
             MotionDeficiency::Theodorsen if dk == 0.0 => c64::new(0.0, 0.0),

@@ -18,7 +18,7 @@
 //! function (group `dynamic_inflow` of the generator's `integrands`, where
 //! the weights and signs are defined).
 
-use super::finite_state::{quasi_steady_with, AddBlock, LoadModel};
+use super::finite_state::{quasi_steady, AddBlock, LoadModel};
 use super::inflow::{self, Flow, InflowModel};
 use super::section_blocks::{Block, InflowBlock};
 use super::state_space::{Homogeneity, UnitModel, UnitModels};
@@ -97,7 +97,7 @@ pub(crate) fn state_space_with(
     let basis = &structure.basis;
     let n = basis.size();
     let nz = inflow.len();
-    let (m, c, k) = quasi_steady_with(
+    let (m, c, k) = quasi_steady(
         add.lifting_line,
         structure,
         integrator,

@@ -68,23 +68,7 @@ pub enum LoadModel {
     CirculatoryLift,
 }
 
-/// Structure plus the quasi-steady loads (w − κᵀy with y = 0) of a lifting
-/// line with lift slope C_Lα: returns (M, C, K). Wagner: eqs. 3-44..3-47,
-/// 3-52..3-55, 3-61, 3-62, 3-65 (4-35..4-38, 4-43..4-46, 4-52, 4-53, 4-56,
-/// 4-57); inflow models: 3-84..3-95, 3-133..3-144 (4-77..4-88, 4-125..4-136).
-pub fn quasi_steady(
-    structure: &Structure,
-    integrator: &Integrator,
-    rho: f64,
-    speed: SpeedField,
-    cla: f64,
-    loads: LoadModel,
-) -> (Mat<f64>, Mat<f64>, Mat<f64>) {
-    let add = assembly(integrator, &structure.basis);
-    quasi_steady_with(&add, structure, integrator, rho, speed, cla, loads)
-}
-
-/// How [`quasi_steady_with`] and [`state_space_with`] add a block: the
+/// How [`quasi_steady`] and [`state_space_with`] add a block: the
 /// generated block itself ([`assembly`]), or a derivative of it.
 pub(crate) type AddBlock<'f> = &'f dyn Fn(Block, usize, &[Inputs], &mut Mat<f64>, (usize, usize));
 
@@ -98,8 +82,12 @@ fn assembly<'i>(
     }
 }
 
-/// [`quasi_steady`] with the blocks added by `add`.
-pub(crate) fn quasi_steady_with(
+/// Structure plus the quasi-steady loads (w − κᵀy with y = 0) of a lifting
+/// line with lift slope C_Lα: returns (M, C, K), with the
+/// blocks added by `add`. Wagner: eqs. 3-44..3-47,
+/// 3-52..3-55, 3-61, 3-62, 3-65 (4-35..4-38, 4-43..4-46, 4-52, 4-53, 4-56,
+/// 4-57); inflow models: 3-84..3-95, 3-133..3-144 (4-77..4-88, 4-125..4-136).
+pub(crate) fn quasi_steady(
     add: AddBlock,
     structure: &Structure,
     integrator: &Integrator,
@@ -198,7 +186,7 @@ pub(crate) fn state_space_with(
     let ng = lag_terms;
     let nz = ns * ng;
     let cla = states.lift_slope;
-    let (m, c, k) = quasi_steady_with(
+    let (m, c, k) = quasi_steady(
         add,
         structure,
         integrator,

@@ -143,7 +143,27 @@ impl WakePhase {
         cdiv(num, den)
     }
 
-    /// The derivatives of [`loewy`]`(k, h, m)` at this phase's `m` (see [`loewy_slope`]).
+    /// The derivatives ∂C/∂k, ∂C/∂h, ∂C/∂m of Loewy's `C(k, h, m)` at this phase's `m` (eqs. 2-9,
+    /// 2-10) in closed form, in the same forms as [`loewy`] evaluates `C`.
+    ///
+    /// With `z = kh + i2πm`, `W = 1/(e^z − 1)`, `dW/dz = −e^z W²`,
+    /// `∂z/∂k = h`, `∂z/∂h = k`, `∂z/∂m = 2πi`, and the Bessel parts by
+    /// `J0' = −J1`, `J1' = J0 − J1/k` (the same for `Y`, hence `H`):
+    /// * `C` is a Möbius map of `D = e^z − 1`,
+    ///   `C = X1/(X1 + iX0)`, `X = H D + 2J`, with
+    ///   `dC/dD = −4/(πk (X1 + iX0)²)` (the Wronskian `J1 Y0 − J0 Y1 = 2/(πk)`),
+    ///   and at fixed `D`, `∂C/∂k = i(X0² + X1² − X0X1/k)/(X1 + iX0)²`
+    ///   (Theodorsen's derivative with `H` replaced by `X`); for `kh > 1`
+    ///   the same in `W` (`X = H + 2JW`, `dC/dW = 4/(πk (X1 + iX0)²)`), so
+    ///   nothing overflows; near resonance (`D → 0`) the derivatives stay finite
+    ///   and grow like 1/k.
+    /// * `h = +∞` (or `e^{−kh}` underflowing): Theodorsen's derivative in `k`,
+    ///   0 in `h` and `m`.
+    /// * `k = 0`: the slopes of the `k → 0` limit in `h` (`π/(h + π)²` at
+    ///   integer `m`, else 0) and in `m` (0 at non-integer `m`, NaN at integer
+    ///   `m`, where the limit jumps); `∂C/∂k` is NaN (it is logarithmically
+    ///   infinite). `0 < k < 1e-12` and the inputs [`loewy`] refuses: NaN.
+    /// * `k < 0`: from `C(k, h, m) = conj C(−k, h, −m)`.
     pub fn deficiency_slope(&self, k: f64, h: f64) -> LoewySlope {
         let m = self.m;
         let nan = LoewySlope {
@@ -327,31 +347,6 @@ impl LoewySlope {
     }
 }
 
-/// The derivatives ∂C/∂k, ∂C/∂h, ∂C/∂m of Loewy's `C(k, h, m)` (eqs. 2-9,
-/// 2-10) in closed form, in the same forms as [`loewy`] evaluates `C`.
-///
-/// With `z = kh + i2πm`, `W = 1/(e^z − 1)`, `dW/dz = −e^z W²`,
-/// `∂z/∂k = h`, `∂z/∂h = k`, `∂z/∂m = 2πi`, and the Bessel parts by
-/// `J0' = −J1`, `J1' = J0 − J1/k` (the same for `Y`, hence `H`):
-/// * `C` is a Möbius map of `D = e^z − 1`,
-///   `C = X1/(X1 + iX0)`, `X = H D + 2J`, with
-///   `dC/dD = −4/(πk (X1 + iX0)²)` (the Wronskian `J1 Y0 − J0 Y1 = 2/(πk)`),
-///   and at fixed `D`, `∂C/∂k = i(X0² + X1² − X0X1/k)/(X1 + iX0)²`
-///   (Theodorsen's derivative with `H` replaced by `X`); for `kh > 1`
-///   the same in `W` (`X = H + 2JW`, `dC/dW = 4/(πk (X1 + iX0)²)`), so
-///   nothing overflows; near resonance (`D → 0`) the derivatives stay finite
-///   and grow like 1/k.
-/// * `h = +∞` (or `e^{−kh}` underflowing): Theodorsen's derivative in `k`,
-///   0 in `h` and `m`.
-/// * `k = 0`: the slopes of the `k → 0` limit in `h` (`π/(h + π)²` at
-///   integer `m`, else 0) and in `m` (0 at non-integer `m`, NaN at integer
-///   `m`, where the limit jumps); `∂C/∂k` is NaN (it is logarithmically
-///   infinite). `0 < k < 1e-12` and the inputs [`loewy`] refuses: NaN.
-/// * `k < 0`: from `C(k, h, m) = conj C(−k, h, −m)`.
-pub fn loewy_slope(k: f64, h: f64, m: f64) -> LoewySlope {
-    WakePhase::new(m).deficiency_slope(k, h)
-}
-
 /// Dimensionless wake spacing `h = 2π U_inflow / (Ω b Q)` (thesis eq. 2-10).
 ///
 /// `inflow_velocity_m_s` is the induced (plus climb) velocity through the
@@ -392,6 +387,11 @@ pub fn frequency_ratio(omega: f64, rotor_speed: f64, blades: u32) -> f64 {
 mod tests {
     use super::*;
     use std::f64::consts::PI;
+
+    /// The slopes of `C(k, h, m)` by [`WakePhase::deficiency_slope`].
+    fn loewy_slope(k: f64, h: f64, m: f64) -> LoewySlope {
+        WakePhase::new(m).deficiency_slope(k, h)
+    }
 
     /// Eq. 2-9 written literally, with `W` from eq. 2-10 (for moderate kh).
     fn loewy_literal(k: f64, h: f64, m: f64) -> c64 {

@@ -47,13 +47,6 @@
 //! from N ≈ 34. [`peters_2d`] therefore refuses `N >`
 //! [`PETERS_2D_MAX_STATES`] = 15; use N = 6–10 (even) in practice.
 
-use crate::linalg;
-use faer::Mat;
-use num_complex::Complex64;
-
-#[allow(non_camel_case_types)]
-type c64 = Complex64;
-
 /// Largest number of states [`peters_2d`] accepts. At N = 16 the model
 /// with the closed-form `b_n` is unstable (an eigenvalue of `A` in the left
 /// half plane) and its f64 evaluation has O(1) round-off; the most accurate
@@ -136,49 +129,6 @@ fn build(n: usize) -> Peters2d {
     Peters2d { a, b, c }
 }
 
-/// The lift deficiency `C_N(k)` implied by the model for harmonic motion at
-/// reduced frequency `k = bω/U`.
-///
-/// In reduced time `s = Ut/b` the inflow equations become
-/// `(I + ik A) λ̂ = ik c ŵ`, so `λ̂0/ŵ = ½ ik bᵀ (I + ik A)⁻¹ c` and
-/// `C_N(k) = 1 − ½ ik bᵀ (I + ik A)⁻¹ c` (solved by [`linalg::solve_complex`]). `C_N(0) = 1`, `C_N(−k) = conj C_N(k)`.
-/// Returns NaN + i NaN for non-finite `k`, a model whose dimensions are
-/// inconsistent, or a singular system.
-pub fn effective_lift_deficiency(model: &Peters2d, k: f64) -> c64 {
-    let nan = c64::new(f64::NAN, f64::NAN);
-    let n = model.b.len();
-    let consistent = n > 0
-        && model.c.len() == n
-        && model.a.len() == n
-        && model.a.iter().all(|row| row.len() == n);
-    if !k.is_finite() || !consistent {
-        return nan;
-    }
-    // For |k| ≤ 1 solve (I + ik A) x = c, C = 1 − ½ ik bᵀx; for |k| > 1 solve
-    // the equivalent (I/k + i A) x' = c, C = 1 − ½ i bᵀx' (no overflow).
-    let (diag, off, scale) = if k.abs() <= 1.0 {
-        (c64::new(1.0, 0.0), c64::new(0.0, k), c64::new(0.0, k))
-    } else {
-        (c64::new(1.0 / k, 0.0), c64::i(), c64::i())
-    };
-    let m = Mat::<c64>::from_fn(n, n, |r, col| {
-        off * model.a[r][col] + if r == col { diag } else { c64::new(0.0, 0.0) }
-    });
-    let rhs = Mat::<c64>::from_fn(n, 1, |r, _| c64::new(model.c[r], 0.0));
-    match linalg::solve_complex(m.as_ref(), rhs.as_ref()) {
-        Ok(x) => {
-            let btx: c64 = model
-                .b
-                .iter()
-                .enumerate()
-                .map(|(r, &bn)| bn * x[(r, 0)])
-                .sum();
-            c64::new(1.0, 0.0) - 0.5 * scale * btx
-        }
-        Err(_) => nan,
-    }
-}
-
 /// The model as section states of the lifting line (see
 /// [`crate::aero::finite_state`]): E = A, F = I, forcing c, lag κ = b/2 with
 /// λ₀ = ½ Σ bₙλₙ, and C_Lα = 2π.
@@ -199,6 +149,51 @@ pub fn section_states(n: usize) -> Result<crate::aero::finite_state::SectionStat
 mod tests {
     use super::*;
     use crate::aero::theodorsen::theodorsen;
+    use crate::linalg;
+    use faer::{c64, Mat};
+
+    /// The lift deficiency `C_N(k)` implied by the model for harmonic motion at
+    /// reduced frequency `k = bω/U`.
+    ///
+    /// In reduced time `s = Ut/b` the inflow equations become
+    /// `(I + ik A) λ̂ = ik c ŵ`, so `λ̂0/ŵ = ½ ik bᵀ (I + ik A)⁻¹ c` and
+    /// `C_N(k) = 1 − ½ ik bᵀ (I + ik A)⁻¹ c` (solved by [`linalg::solve_complex`]). `C_N(0) = 1`, `C_N(−k) = conj C_N(k)`.
+    /// Returns NaN + i NaN for non-finite `k`, a model whose dimensions are
+    /// inconsistent, or a singular system.
+    fn effective_lift_deficiency(model: &Peters2d, k: f64) -> c64 {
+        let nan = c64::new(f64::NAN, f64::NAN);
+        let n = model.b.len();
+        let consistent = n > 0
+            && model.c.len() == n
+            && model.a.len() == n
+            && model.a.iter().all(|row| row.len() == n);
+        if !k.is_finite() || !consistent {
+            return nan;
+        }
+        // For |k| ≤ 1 solve (I + ik A) x = c, C = 1 − ½ ik bᵀx; for |k| > 1 solve
+        // the equivalent (I/k + i A) x' = c, C = 1 − ½ i bᵀx' (no overflow).
+        let (diag, off, scale) = if k.abs() <= 1.0 {
+            (c64::new(1.0, 0.0), c64::new(0.0, k), c64::new(0.0, k))
+        } else {
+            (c64::new(1.0 / k, 0.0), c64::i(), c64::i())
+        };
+        let m = Mat::<c64>::from_fn(n, n, |r, col| {
+            off * model.a[r][col] + if r == col { diag } else { c64::new(0.0, 0.0) }
+        });
+        let rhs = Mat::<c64>::from_fn(n, 1, |r, _| c64::new(model.c[r], 0.0));
+        match linalg::solve_complex(m.as_ref(), rhs.as_ref()) {
+            Ok(x) => {
+                let btx: c64 = model
+                    .b
+                    .iter()
+                    .enumerate()
+                    .map(|(r, &bn)| bn * x[(r, 0)])
+                    .sum();
+                c64::new(1.0, 0.0) - 0.5 * scale * btx
+            }
+            Err(_) => nan,
+        }
+    }
 
     /// max |C_N(k) − C(k)| over 401 log-spaced k in [0.01, 2], and its k.
     fn max_error(model: &Peters2d) -> (f64, f64) {

@@ -228,7 +228,7 @@ fn reference(p: &Inputs) -> Inputs {
 /// for ρ): each segment's contribution is its coefficient's derivative
 /// times the block's kernel, which is the block of that segment alone at
 /// the [`reference`] inputs over its coefficient there. For the assemblies of
-/// `finite_state::state_space_with` and `quasi_steady_with`.
+/// `finite_state::state_space_with` and `quasi_steady`.
 pub(crate) fn derivative<'i>(
     integrator: &'i Integrator<'i>,
     basis: &'i Basis,

@@ -86,28 +86,28 @@ pub fn theodorsen_derivative(k: f64) -> c64 {
     c64::i() * (h0 * h0 - h0 * h1 / k + h1 * h1) / (d * d)
 }
 
-/// Lift deficiency implied by the Jones approximation of Wagner's function
-/// (thesis eqs. 2-16..2-18).
-///
-/// Harmonic forcing `w = ŵ e^{iks}` through the Duhamel integral of eq. 2-11
-/// with `φ(s) = 1 − C1 e^{−ε1 s} − C2 e^{−ε2 s}` gives
-/// `C_J(k) = 1 − C1·ik/(ik + ε1) − C2·ik/(ik + ε2)`.
-/// This is an approximation of the same function as [`theodorsen`]: it is
-/// within 1.5e-2 of it on k ∈ [0, 2] (measured maximum |C_J − C| =
-/// 1.45e-2 at k ≈ 0.41), exact at k = 0 (value 1) and k → ∞ (value 1/2).
-/// Non-finite `k` returns NaN; `k < 0` gives `conj(C_J(−k))` by construction.
-pub fn jones_wagner_c(k: f64) -> c64 {
-    if !k.is_finite() {
-        return nan_c64();
-    }
-    let ik = c64::new(0.0, k);
-    c64::new(1.0, 0.0) - JONES_C1 * ik / (ik + JONES_EPS1) - JONES_C2 * ik / (ik + JONES_EPS2)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use std::f64::consts::PI;
+
+    /// Lift deficiency implied by the Jones approximation of Wagner's function
+    /// (thesis eqs. 2-16..2-18).
+    ///
+    /// Harmonic forcing `w = ŵ e^{iks}` through the Duhamel integral of eq. 2-11
+    /// with `φ(s) = 1 − C1 e^{−ε1 s} − C2 e^{−ε2 s}` gives
+    /// `C_J(k) = 1 − C1·ik/(ik + ε1) − C2·ik/(ik + ε2)`.
+    /// This is an approximation of the same function as [`theodorsen`]: it is
+    /// within 1.5e-2 of it on k ∈ [0, 2] (measured maximum |C_J − C| =
+    /// 1.45e-2 at k ≈ 0.41), exact at k = 0 (value 1) and k → ∞ (value 1/2).
+    /// Non-finite `k` returns NaN; `k < 0` gives `conj(C_J(−k))` by construction.
+    fn jones_wagner_c(k: f64) -> c64 {
+        if !k.is_finite() {
+            return nan_c64();
+        }
+        let ik = c64::new(0.0, k);
+        c64::new(1.0, 0.0) - JONES_C1 * ik / (ik + JONES_EPS1) - JONES_C2 * ik / (ik + JONES_EPS2)
+    }
 
     /// Independent Bessel reference: Miller's backward recurrence for
     /// J_0..J_{2K+1}, normalised by J0 + 2ΣJ_{2k} = 1 (A&S 9.1.46), then

@@ -1,6 +1,6 @@
 //! Case files: reading, `--set` overrides and validation.
 //!
-//! A case is one TOML file (DESIGN.md, "Case files"). Reading goes
+//! A case is one TOML file (docs/design.md, "Case files"). Reading goes
 //! text → TOML table → overrides ([`overrides`]) → typed raw case ([`raw`]) →
 //! validated [`Case`] ([`validate`]); every error names the file, the dotted
 //! key and, where the key is in the file, its line ([`locate`]). Unknown keys

@@ -1,4 +1,4 @@
-//! The `aeroflutter` command line (DESIGN.md, "Command line").
+//! The `aeroflutter` command line (docs/design.md, "Command line").
 
 use aeroflutter::case::{self, Case, Override};
 use aeroflutter::error::{AnalysisError, Error, InputError};

@@ -33,7 +33,7 @@ pub use balance::balance;
 pub use eigen::{eig_complex, eig_real};
 pub use generalized::generalized_eig_complex;
 pub use solve::{solve_complex, solve_real};
-pub use symmetric::{sym_generalized_eig, sym_generalized_eig_with, symmetric_rcond, MassScaling};
+pub use symmetric::{sym_generalized_eig, symmetric_rcond};
 
 /// Why a linear-algebra routine gave no result.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -11,36 +11,24 @@ use faer::linalg::triangular_solve::{
 };
 use faer::{Mat, MatRef, Par};
 
-/// How [`sym_generalized_eig_with`] scales the pencil, `D K D` and `D M D`
-/// with `D ≈ diag(M)^-½`, before the Cholesky factorisation.
-///
-/// Measured on monomial-basis bars of 6–12 terms (mass matrices of condition
-/// 1e9–3e17, exact integer data, double-double reference): `None` and
-/// `DiagonalPow2` give identical results, each eigenvalue within the spread
-/// that rounding the matrix entries to f64 causes anyway. `Diagonal` is no
-/// better: mode by mode from 30× better to 100× worse, and it fails (not
-/// positive definite) on the 12-term clamped bar, because the scaled entries
-/// are rounded again.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum MassScaling {
-    /// No scaling.
-    None,
-    /// `D = diag(M)^-½` exactly.
-    Diagonal,
-    /// `D = diag(M)^-½` rounded to powers of two. The scaling is then exact and
-    /// Cholesky is scale-equivariant, so the result is bitwise that of `None`,
-    /// but entries far from 1 (odd units) cannot overflow or underflow.
-    DiagonalPow2,
-}
-
 /// Solves the free-vibration problem `K x = λ M x` (K symmetric, M symmetric
-/// positive definite) with [`MassScaling::DiagonalPow2`]; see
-/// [`sym_generalized_eig_with`].
+/// positive definite), the pencil scaled to `D K D`, `D M D` with
+/// `D = diag(M)^-½` rounded to powers of two; see `sym_generalized_eig_with`.
+///
+/// The scaling is exact and Cholesky is scale-equivariant, so the result is
+/// bitwise that of no scaling, but entries far from 1 (odd units) cannot
+/// overflow or underflow. Measured on monomial-basis bars of 6–12 terms (mass
+/// matrices of condition 1e9–3e17, exact integer data, double-double
+/// reference; the tests' `check_monomial_bar`): each eigenvalue within the
+/// spread that rounding the matrix entries to f64 causes anyway. The exact
+/// `diag(M)^-½` is no better: mode by mode from 30× better to 100× worse, and
+/// it fails (not positive definite) on the 12-term clamped bar, because the
+/// scaled entries are rounded again.
 pub fn sym_generalized_eig(
     k: MatRef<'_, f64>,
     m: MatRef<'_, f64>,
 ) -> Result<(Vec<f64>, Mat<f64>), LinalgError> {
-    sym_generalized_eig_with(k, m, MassScaling::DiagonalPow2)
+    sym_generalized_eig_with(k, m, |mii| pow2_near(1.0 / mii.sqrt()))
 }
 
 /// Solves `K x = λ M x` for symmetric `K` and symmetric positive definite `M`.
@@ -50,13 +38,13 @@ pub fn sym_generalized_eig(
 /// symmetric parts of `K` and `M` are used. Method: scaling, Cholesky
 /// `D M D = L Lᵀ`, the symmetric eigenproblem of `C = L⁻¹ D K D L⁻ᵀ`
 /// (symmetrised, so rounding cannot make it non-symmetric), then
-/// `x = D L⁻ᵀ y`. The computed pairs are backward stable, so on ill-conditioned
+/// `x = D L⁻ᵀ y`, with `D = diag(scale(M_ii))`. The computed pairs are backward stable, so on ill-conditioned
 /// mass matrices (monomial bases reach 1e16) the low modes stay accurate and
 /// the high modes are as accurate as the f64 entries allow.
-pub fn sym_generalized_eig_with(
+fn sym_generalized_eig_with(
     k: MatRef<'_, f64>,
     m: MatRef<'_, f64>,
-    scaling: MassScaling,
+    scale: fn(f64) -> f64,
 ) -> Result<(Vec<f64>, Mat<f64>), LinalgError> {
     let n = k.nrows();
     if k.ncols() != n || m.nrows() != n || m.ncols() != n {
@@ -73,11 +61,7 @@ pub fn sym_generalized_eig_with(
         if m[(i, i)] <= 0.0 {
             return Err(LinalgError::NotPositiveDefinite);
         }
-        *di = match scaling {
-            MassScaling::None => 1.0,
-            MassScaling::Diagonal => 1.0 / m[(i, i)].sqrt(),
-            MassScaling::DiagonalPow2 => pow2_near(1.0 / m[(i, i)].sqrt()),
-        };
+        *di = scale(m[(i, i)]);
     }
     let sym =
         |a: MatRef<'_, f64>, i: usize, j: usize| (0.5 * a[(i, j)] + 0.5 * a[(j, i)]) * d[i] * d[j];
@@ -210,6 +194,24 @@ pub fn symmetric_rcond(a: MatRef<'_, f64>) -> Result<f64, LinalgError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The scalings of the pencil compared (see [`sym_generalized_eig`]).
+    #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+    enum MassScaling {
+        None,
+        Diagonal,
+        DiagonalPow2,
+    }
+
+    impl MassScaling {
+        fn scale(self) -> fn(f64) -> f64 {
+            match self {
+                MassScaling::None => |_| 1.0,
+                MassScaling::Diagonal => |mii| 1.0 / mii.sqrt(),
+                MassScaling::DiagonalPow2 => |mii| pow2_near(1.0 / mii.sqrt()),
+            }
+        }
+    }
     use crate::linalg::test_util::*;
 
     #[test]
@@ -226,7 +228,8 @@ mod tests {
             MassScaling::Diagonal,
             MassScaling::DiagonalPow2,
         ] {
-            let (vals, x) = sym_generalized_eig_with(k.as_ref(), m.as_ref(), scaling).unwrap();
+            let (vals, x) =
+                sym_generalized_eig_with(k.as_ref(), m.as_ref(), scaling.scale()).unwrap();
             assert!((vals[0] - lo).abs() < 1e-14 * hi && (vals[1] - hi).abs() < 1e-14 * hi);
             let xmx = mul(mul(x.transpose(), m.as_ref()).as_ref(), x.as_ref());
             let xkx = mul(mul(x.transpose(), k.as_ref()).as_ref(), x.as_ref());
@@ -425,7 +428,8 @@ mod tests {
             MassScaling::Diagonal,
             MassScaling::DiagonalPow2,
         ] {
-            let Ok((vals, x)) = sym_generalized_eig_with(kf.as_ref(), mf.as_ref(), scaling) else {
+            let Ok((vals, x)) = sym_generalized_eig_with(kf.as_ref(), mf.as_ref(), scaling.scale())
+            else {
                 eprintln!("  {scaling:?}: Err");
                 assert_eq!(scaling, MassScaling::Diagonal);
                 continue;
@@ -516,9 +520,10 @@ mod tests {
         let kf = Mat::<f64>::from_fn(10, 10, |i, j| k[i][j]);
         let mf = Mat::<f64>::from_fn(10, 10, |i, j| m[i][j]);
         let (a, xa) =
-            sym_generalized_eig_with(kf.as_ref(), mf.as_ref(), MassScaling::None).unwrap();
+            sym_generalized_eig_with(kf.as_ref(), mf.as_ref(), MassScaling::None.scale()).unwrap();
         let (b, xb) =
-            sym_generalized_eig_with(kf.as_ref(), mf.as_ref(), MassScaling::DiagonalPow2).unwrap();
+            sym_generalized_eig_with(kf.as_ref(), mf.as_ref(), MassScaling::DiagonalPow2.scale())
+                .unwrap();
         assert_eq!(a, b);
         assert_eq!(xa, xb);
     }

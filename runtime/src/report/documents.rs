@@ -1,4 +1,4 @@
-//! The JSON documents of the commands (DESIGN.md, "Command line"), as
+//! The JSON documents of the commands (docs/design.md, "Command line"), as
 //! `Serialize` types: what each key holds is said once, in its type.
 
 use super::flutter::{display_speed, variable_label};

@@ -19,7 +19,7 @@
 //! and the dependence of C(k) on k through dC/dk in closed form
 //! (`aero::theodorsen::theodorsen_derivative`); along Ω, ∂T/∂Ω adds the
 //! centrifugal ∂K/∂Ω. With Loewy's C(k, h, m) (eqs. 2-9, 2-10) dC also
-//! carries ∂C/∂h dh and ∂C/∂m dm (`aero::loewy::loewy_slope`): h = 2πλR/(bQ)
+//! carries ∂C/∂h dh and ∂C/∂m dm (`aero::loewy::WakePhase::deficiency_slope`): h = 2πλR/(bQ)
 //! moves with a segment's half chord (dh = −h db/b), m = ω/(QΩ) with ω and
 //! Ω unless the case fixes it (`Deficiency::frequency_ratio_increment`).
 //!

@@ -53,7 +53,7 @@
 //!
 //! # Azimuth 90°
 //!
-//! The caller evaluates trig_n(ψ) (see [`InflowModel::forcing_at`]). At the
+//! The caller evaluates trig_n(ψ) (the forcing f_n trig_n(ψ)). At the
 //! thesis's ψ = 90° the forcing of the odd-m cosine states vanishes
 //! (cos(mπ/2) = 0 for odd m), and so does that of the even-m sine states
 //! (sin(mπ/2) = 0); the even-m cosine states, the mean-inflow family

@@ -79,16 +79,6 @@ impl InflowModel {
         self.states.is_empty()
     }
 
-    /// f_n · trig_n(ψ): the weight of ∫ℓ shape_n dr̄ in the equation of
-    /// state n for a blade at azimuth ψ.
-    pub fn forcing_at(&self, psi: f64) -> Vec<f64> {
-        self.states
-            .iter()
-            .zip(&self.forcing)
-            .map(|(s, f)| f * s.trig.eval(psi))
-            .collect()
-    }
-
     /// λ(r̄, ψ) = Σ z_n shape_n(r̄) trig_n(ψ) (eqs. 2-25, 2-38, 3-82, 3-131).
     pub fn inflow(&self, z: &[f64], r: f64, psi: f64) -> Result<f64, String> {
         if z.len() != self.len() {

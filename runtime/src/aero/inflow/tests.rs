@@ -234,10 +234,21 @@ fn three_states_have_pitt_peters_structure() {
     }
 }
 
+/// f_n · trig_n(ψ): the weight of ∫ℓ shape_n dr̄ in the equation of state n
+/// for a blade at azimuth ψ.
+fn forcing_at(model: &InflowModel, psi: f64) -> Vec<f64> {
+    model
+        .states
+        .iter()
+        .zip(&model.forcing)
+        .map(|(s, f)| f * s.trig.eval(psi))
+        .collect()
+}
+
 #[test]
 fn azimuth_90_only_odd_cosines_lose_their_forcing() {
     let model = peters_he(21, &Flow::fixed_wing(), 1).unwrap();
-    let w = model.forcing_at(PI / 2.0);
+    let w = forcing_at(&model, PI / 2.0);
     for ((s, wn), f) in model.states.iter().zip(&w).zip(&model.forcing) {
         let m = s.harmonic;
         let vanishes = match s.trig {
