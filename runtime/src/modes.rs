@@ -123,24 +123,27 @@ pub struct ModeShape {
 
 /// All natural modes of the structure, in ascending frequency.
 ///
-/// The eigenvalues λ = ω² of the backward-stable solve carry absolute errors
-/// of about n·ε·λ_max, so a λ within that of zero is a rigid mode (zero
-/// strain energy, ω = 0) and only one below −n·ε·λ_max is a real negative
-/// stiffness.
+/// The eigenvalues λ = ω² are accurate relative to each mode's own strain
+/// energy terms (see [`linalg::sym_generalized_eig_with`]), so each is
+/// judged against its own round-off, `n ε Σ_ij |x_i K_ij x_j|` for the
+/// M-normalised shape x: a λ within that of zero is a rigid mode (zero
+/// strain energy, ω = 0) and only one below minus that is a real negative
+/// stiffness. A bound from the largest eigenvalue instead would call the
+/// soft family of a beam whose stiffnesses are 1e12 apart rigid.
 pub fn natural_modes(s: &Structure) -> Result<Vec<Mode>, AnalysisError> {
     let (values, vectors) = linalg::sym_generalized_eig(s.stiffness.as_ref(), s.mass.as_ref())
         .map_err(|e| AnalysisError(format!("the free-vibration eigenproblem failed: {e}")))?;
     let n = values.len();
-    let round_off = n as f64 * f64::EPSILON * values.last().map_or(0.0, |v| v.abs());
     let mut modes = Vec::with_capacity(n);
     for (i, &lambda) in values.iter().enumerate() {
+        let shape: Vec<f64> = (0..n).map(|r| vectors[(r, i)]).collect();
+        let round_off = n as f64 * f64::EPSILON * strain_energy_terms(s, &shape);
         if lambda < -round_off {
             return Err(AnalysisError(format!(
                 "the stiffness matrix is not positive definite (eigenvalue {lambda:.3e}); the structure is statically unstable"
             )));
         }
         let rigid = lambda <= round_off;
-        let shape: Vec<f64> = (0..n).map(|r| vectors[(r, i)]).collect();
         let (kind, flap_share) = ModeKind::of_shape(s, &shape, rigid);
         modes.push(Mode {
             index: i + 1,
@@ -151,6 +154,16 @@ pub fn natural_modes(s: &Structure) -> Result<Vec<Mode>, AnalysisError> {
         });
     }
     Ok(modes)
+}
+
+/// `Σ_ij |x_i K_ij x_j|`: the size of the terms whose sum is the strain
+/// energy `xᵀ K x`, the scale of its rounding error.
+fn strain_energy_terms(s: &Structure, x: &[f64]) -> f64 {
+    let n = x.len();
+    (0..n)
+        .flat_map(|i| (0..n).map(move |j| (i, j)))
+        .map(|(i, j)| (x[i] * s.stiffness[(i, j)] * x[j]).abs())
+        .sum()
 }
 
 #[cfg(test)]

@@ -47,10 +47,26 @@ pub fn sym_generalized_eig(
 ///
 /// Returns the eigenvalues in ascending order and the eigenvectors as columns,
 /// normalised so that `xᵀ M x = 1`, with their largest entry positive. Only the
-/// symmetric parts of `K` and `M` are used. Method: scaling, Cholesky
-/// `D M D = L Lᵀ`, the symmetric eigenproblem of `C = L⁻¹ D K D L⁻ᵀ`
-/// (symmetrised, so rounding cannot make it non-symmetric), then
-/// `x = D L⁻ᵀ y`. The computed pairs are backward stable, so on ill-conditioned
+/// symmetric parts of `K` and `M` are used. Method: scaling, a symmetric
+/// permutation `P` that puts the coordinates in ascending order of their
+/// stiffness per mass `K_ii / M_ii`, Cholesky `P D M D Pᵀ = L Lᵀ`, the
+/// symmetric eigenproblem of `C = L⁻¹ P D K D Pᵀ L⁻ᵀ` (symmetrised, so
+/// rounding cannot make it non-symmetric) by [`jacobi_eigen`], then
+/// `x = D Pᵀ L⁻ᵀ y`.
+///
+/// Why the ordering and Jacobi: the eigenvalues of a bending–torsion beam
+/// can span far more than 1/ε (EI/GJ = 1e12, or a 0.1 mm span, where the
+/// bending stiffness per mass grows as L⁻⁴ and the torsion one as L⁻²). A
+/// solver accurate to `ε λ_max` in absolute terms (Householder
+/// tridiagonalisation and QR) then returns the soft family as zero or
+/// noise. With the soft coordinates first, the rows of `L⁻¹` of a soft
+/// coordinate involve only soft coordinates, so `C` is graded,
+/// `|C_ij| ≲ √(C_ii C_jj)`, and is computed with errors relative to that
+/// size; Jacobi's method with the stopping test `|c_pq| ≤ ε √(|c_pp c_qq|)`
+/// finds the eigenvalues of such a positive definite matrix to high
+/// relative accuracy (Demmel & Veselić, SIAM J. Matrix Anal. Appl. 13(4),
+/// 1992), each to a few ulp of its own size rather than of λ_max. The
+/// computed pairs are backward stable as before, so on ill-conditioned
 /// mass matrices (monomial bases reach 1e16) the low modes stay accurate and
 /// the high modes are as accurate as the f64 entries allow.
 pub fn sym_generalized_eig_with(
@@ -79,8 +95,14 @@ pub fn sym_generalized_eig_with(
             MassScaling::DiagonalPow2 => pow2_near(1.0 / m[(i, i)].sqrt()),
         };
     }
-    let sym =
-        |a: MatRef<'_, f64>, i: usize, j: usize| (0.5 * a[(i, j)] + 0.5 * a[(j, i)]) * d[i] * d[j];
+    // perm[i]: the coordinate in position i, softest first (a stable sort:
+    // equal ratios keep their order).
+    let mut perm: Vec<usize> = (0..n).collect();
+    perm.sort_by(|&i, &j| (k[(i, i)] / m[(i, i)]).total_cmp(&(k[(j, j)] / m[(j, j)])));
+    let sym = |a: MatRef<'_, f64>, i: usize, j: usize| {
+        let (p, q) = (perm[i], perm[j]);
+        (0.5 * a[(p, q)] + 0.5 * a[(q, p)]) * d[p] * d[q]
+    };
     let mut l = Mat::<f64>::from_fn(n, n, |i, j| sym(m, i, j));
     let ks = Mat::<f64>::from_fn(n, n, |i, j| sym(k, i, j));
     if !all_finite(l.as_ref()) || !all_finite(ks.as_ref()) {
@@ -108,47 +130,92 @@ pub fn sym_generalized_eig_with(
     solve_lower_triangular_in_place(l.as_ref(), x.as_mut(), Par::Seq);
     let mut c = x.transpose().to_owned();
     solve_lower_triangular_in_place(l.as_ref(), c.as_mut(), Par::Seq);
-    let c = Mat::<f64>::from_fn(n, n, |i, j| 0.5 * (c[(i, j)] + c[(j, i)]));
+    let mut c = Mat::<f64>::from_fn(n, n, |i, j| 0.5 * (c[(i, j)] + c[(j, i)]));
     if !all_finite(c.as_ref()) {
         return Err(LinalgError::NonFinite);
     }
-    let mut s = faer::diag::Diag::<f64>::zeros(n);
-    let mut u = Mat::<f64>::zeros(n, n);
-    let mut mem = MemBuffer::new(self_adjoint_evd_scratch::<f64>(
-        n,
-        ComputeEigenvectors::Yes,
-        Par::Seq,
-        Default::default(),
-    ));
-    self_adjoint_evd(
-        c.as_ref(),
-        s.as_mut(),
-        Some(u.as_mut()),
-        Par::Seq,
-        MemStack::new(&mut mem),
-        Default::default(),
-    )
-    .map_err(|_| LinalgError::NoConvergence)?;
+    let y = jacobi_eigen(&mut c)?;
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by(|&i, &j| c[(i, i)].total_cmp(&c[(j, j)]));
+    let mut u = Mat::<f64>::from_fn(n, n, |i, j| y[(i, order[j])]);
     solve_upper_triangular_in_place(l.transpose(), u.as_mut(), Par::Seq);
-    let values: Vec<f64> = (0..n).map(|i| s[i]).collect();
+    let values: Vec<f64> = order.iter().map(|&i| c[(i, i)]).collect();
+    let mut out = Mat::<f64>::zeros(n, n);
     for j in 0..n {
         let mut big = 0.0_f64;
         for i in 0..n {
-            u[(i, j)] *= d[i];
-            if u[(i, j)].abs() > big.abs() {
-                big = u[(i, j)];
+            let v = u[(i, j)] * d[perm[i]];
+            out[(perm[i], j)] = v;
+            if v.abs() > big.abs() {
+                big = v;
             }
         }
         if big < 0.0 {
             for i in 0..n {
-                u[(i, j)] = -u[(i, j)];
+                out[(i, j)] = -out[(i, j)];
             }
         }
     }
-    if !values.iter().all(|v| v.is_finite()) || !all_finite(u.as_ref()) {
+    if !values.iter().all(|v| v.is_finite()) || !all_finite(out.as_ref()) {
         return Err(LinalgError::NonFinite);
     }
-    Ok((values, u))
+    Ok((values, out))
+}
+
+/// Cyclic Jacobi rotations on the symmetric `a` until every off-diagonal
+/// pair satisfies `|a_pq| ≤ ε √(|a_pp a_qq|)` (or is zero): the diagonal
+/// of `a` is left holding the eigenvalues, and the returned orthogonal
+/// matrix holds the eigenvectors as columns. The rotation angles are those
+/// of Rutishauser's formulation (Golub & Van Loan, Algorithm 8.5.2,
+/// `t = sign(θ)/(|θ| + √(1 + θ²))`), whose updates keep the relative
+/// accuracy of graded matrices (see [`sym_generalized_eig_with`]).
+fn jacobi_eigen(a: &mut Mat<f64>) -> Result<Mat<f64>, LinalgError> {
+    /// Sweeps allowed: Jacobi converges quadratically, in 6–10 sweeps for
+    /// the sizes of a beam model.
+    const SWEEPS: usize = 60;
+    let n = a.nrows();
+    let mut v = Mat::<f64>::identity(n, n);
+    for _ in 0..SWEEPS {
+        let mut rotated = false;
+        for p in 0..n {
+            for q in p + 1..n {
+                let apq = a[(p, q)];
+                let (app, aqq) = (a[(p, p)], a[(q, q)]);
+                if apq == 0.0 || apq.abs() <= f64::EPSILON * (app * aqq).abs().sqrt() {
+                    continue;
+                }
+                rotated = true;
+                let theta = (aqq - app) / (2.0 * apq);
+                let t = if theta.abs() > 1e150 {
+                    0.5 / theta
+                } else {
+                    theta.signum() / (theta.abs() + (1.0 + theta * theta).sqrt())
+                };
+                let cs = 1.0 / (1.0 + t * t).sqrt();
+                let sn = t * cs;
+                a[(p, p)] = app - t * apq;
+                a[(q, q)] = aqq + t * apq;
+                a[(p, q)] = 0.0;
+                a[(q, p)] = 0.0;
+                for r in (0..n).filter(|&r| r != p && r != q) {
+                    let (arp, arq) = (a[(r, p)], a[(r, q)]);
+                    a[(r, p)] = cs * arp - sn * arq;
+                    a[(p, r)] = a[(r, p)];
+                    a[(r, q)] = sn * arp + cs * arq;
+                    a[(q, r)] = a[(r, q)];
+                }
+                for r in 0..n {
+                    let (vrp, vrq) = (v[(r, p)], v[(r, q)]);
+                    v[(r, p)] = cs * vrp - sn * vrq;
+                    v[(r, q)] = sn * vrp + cs * vrq;
+                }
+            }
+        }
+        if !rotated {
+            return Ok(v);
+        }
+    }
+    Err(LinalgError::NoConvergence)
 }
 
 /// The reciprocal 2-norm condition number 1/κ₂ = λ_min/λ_max of `D A D`,
