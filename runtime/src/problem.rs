@@ -211,7 +211,15 @@ impl<'a> FlutterProblem<'a> {
             // Reduced velocities 1/k covering every tracked mode over [from, to].
             let b = self.reference_half_chord;
             let w_hi = self.start.frequencies.last().copied().unwrap_or(1.0) * 1.5;
-            let w_lo = self.start.frequencies[0] * 0.5;
+            // The lowest elastic frequency: a rigid mode (ω = 0) would put 1/k at ∞.
+            let w_lo = self
+                .start
+                .frequencies
+                .iter()
+                .copied()
+                .find(|w| *w > 0.0)
+                .unwrap_or(1.0)
+                * 0.5;
             let lo = above_zero(s.from, s.to) / (b * w_hi);
             let hi = s.to / (b * w_lo);
             geomspace(lo, hi, s.sweep.points.max(2) * 2)

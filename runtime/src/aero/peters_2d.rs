@@ -45,7 +45,10 @@
 //! 25× per added state: ≈ 1e-11 at N = 8, 3e-9 at N = 10, 1.5e-6 at N = 12,
 //! 5e-4 at N = 14, order 1 at N = 16, and `I + ikA` is numerically singular
 //! from N ≈ 34. [`peters_2d`] therefore refuses `N >`
-//! [`PETERS_2D_MAX_STATES`] = 15; use N = 6–10 (even) in practice.
+//! [`PETERS_2D_MAX_STATES`] = 10, the N of the smallest error: beyond it
+//! each added state makes the model worse, and the flutter speed follows
+//! (on Goland, 15 states, accepted before, gave a third less than
+//! Theodorsen's).
 
 use crate::linalg;
 use faer::Mat;
@@ -54,11 +57,11 @@ use num_complex::Complex64;
 #[allow(non_camel_case_types)]
 type c64 = Complex64;
 
-/// Largest number of states [`peters_2d`] accepts. At N = 16 the model
-/// with the closed-form `b_n` is unstable (an eigenvalue of `A` in the left
-/// half plane) and its f64 evaluation has O(1) round-off; the most accurate
-/// choices are N = 8 or 10 (module docs).
-pub const PETERS_2D_MAX_STATES: usize = 15;
+/// Largest number of states [`peters_2d`] accepts: the N of the smallest
+/// error against Theodorsen; from N = 11 the closure with the closed-form
+/// `b_n` degrades, at N = 16 it is unstable (an eigenvalue of `A` in the
+/// left half plane) and its f64 evaluation has O(1) round-off (module docs).
+pub const PETERS_2D_MAX_STATES: usize = 10;
 
 /// The matrices of Peters' 2-D finite-state inflow model with `N` states.
 #[derive(Debug, Clone, PartialEq)]
@@ -86,17 +89,17 @@ fn b_magnitude(n_states: usize, n: usize) -> f64 {
 /// docs).
 ///
 /// # Errors
-/// `n == 0`, and `n >` [`PETERS_2D_MAX_STATES`] (closure unstable and
-/// f64 evaluation meaningless there).
+/// `n == 0`, and `n >` [`PETERS_2D_MAX_STATES`] (the closure degrades
+/// there, is unstable from 16, and its f64 evaluation meaningless).
 pub fn peters_2d(n: usize) -> Result<Peters2d, String> {
     if n == 0 {
         return Err("Peters 2-D inflow needs at least one state".to_string());
     }
     if n > PETERS_2D_MAX_STATES {
         return Err(format!(
-            "Peters 2-D inflow with {n} states: with the closed-form b_n the model \
-             diverges from Theodorsen beyond N = 10 and is unstable from N = 16; \
-             at most {PETERS_2D_MAX_STATES} states are accepted (use 6-10)"
+            "Peters 2-D inflow with {n} states: beyond N = 10 the closure with the \
+             closed-form b_n moves away from Theodorsen again (and is unstable from \
+             N = 16); at most {PETERS_2D_MAX_STATES} states are accepted (use 6-10)"
         ));
     }
     Ok(build(n))

@@ -27,7 +27,7 @@ pub enum Method {
     /// method; --states: a Table 3.1 total (1, 3, 6, 10, 15, 21, 28, …;
     /// default 21).
     PetersHeP,
-    /// Peters' 2-D finite-state inflow, p method; --states N (1 to 15, best
+    /// Peters' 2-D finite-state inflow, p method; --states N (1 to 10, best
     /// 8 to 10; default 8).
     #[serde(rename = "peters-2d-p")]
     Peters2dP,
@@ -65,7 +65,7 @@ impl Method {
             Method::WagnerP => "Wagner's function (Jones's two lag states), p method; optional 3-D lift slope (analysis.aspect_ratio)",
             Method::PittPetersP => "Pitt-Peters 3-state dynamic inflow on one blade frozen at 90° azimuth, p method",
             Method::PetersHeP => "Peters-He finite-state wake on one blade frozen at 90° azimuth, p method; --states: a Table 3.1 total (1, 3, 6, 10, 15, 21, 28, …; default 21)",
-            Method::Peters2dP => "Peters' 2-D finite-state inflow, p method; --states N (1 to 15, best 8 to 10; default 8)",
+            Method::Peters2dP => "Peters' 2-D finite-state inflow, p method; --states N (1 to 10, best 8 to 10; default 8)",
         }
     }
 

@@ -190,7 +190,7 @@ pub(super) struct RawAnalysis {
     #[schemars(with = "Option<String>", transform = analysis_method)]
     pub(super) method: Option<Method>,
     /// Inflow states (--states overrides): peters-he-p a Table 3.1 total 1,
-    /// 3, 6, 10, 15, 21, 28, … (default 21); peters-2d-p 1 to 15 (default 8).
+    /// 3, 6, 10, 15, 21, 28, … (default 21); peters-2d-p 1 to 10 (default 8).
     #[schemars(range(min = 1))]
     pub(super) states: Option<i64>,
     /// Peters–He by harmonics × order (Table 3.1): the highest harmonic r;

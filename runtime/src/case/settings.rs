@@ -20,9 +20,10 @@ pub const PETERS_HE_DEFAULT_STATES: usize = 21;
 /// model (see `aero::peters_2d`).
 pub const PETERS_2D_DEFAULT_STATES: usize = 8;
 
-/// The most Peters 2-D states accepted: with the closed-form bₙ the model
-/// diverges from Theodorsen beyond N = 10 and is unstable from N = 16.
-pub const PETERS_2D_MAX_STATES: usize = 15;
+/// The most Peters 2-D states accepted: the error of the closed-form bₙ
+/// closure against Theodorsen is smallest at N = 10 and grows from N = 11
+/// (see `aero::peters_2d`), so more states give a worse flutter speed.
+pub const PETERS_2D_MAX_STATES: usize = 10;
 
 /// How a Peters–He state set is chosen (Table 3.1): by its total, or by the
 /// highest harmonic and polynomial order.
@@ -137,7 +138,7 @@ impl FlutterSettings {
                 if n > PETERS_2D_MAX_STATES {
                     return Err(bad(
                         "analysis.states",
-                        format!("Peters 2-D inflow with {n} states: with the closed-form b_n the model diverges from Theodorsen beyond N = 10 and is unstable from N = 16; at most {PETERS_2D_MAX_STATES} states are accepted (use 6-10)"),
+                        format!("Peters 2-D inflow with {n} states: the closure λ0 = ½ Σ b_n λ_n with Peters' b_n moves away from Theodorsen's C(k) again beyond N = 10 (even in exact arithmetic, and f64 round-off in the alternating b_n grows about 25× per added state), and the flutter speed with it; at most {PETERS_2D_MAX_STATES} states are accepted (use 6-10)"),
                     ));
                 }
                 TheorySettings::Peters2d { states: n }
@@ -231,7 +232,7 @@ mod tests {
                 "analysis.states",
             ),
             (
-                &["analysis.method=\"peters-2d-p\"", "analysis.states=16"][..],
+                &["analysis.method=\"peters-2d-p\"", "analysis.states=11"][..],
                 "analysis.states",
             ),
             (
