@@ -143,7 +143,7 @@ pub const THEORIES: [TheoryEntry; 6] = [
     TheoryEntry {
         theory: TheoryName::Peters2d,
         name: "peters-2d",
-        summary: "Peters' 2-D finite-state inflow; --states N (1 to 15, best 8 to 10; default 8)",
+        summary: "Peters' 2-D finite-state inflow; --states N (1 to 10, best 8 to 10; default 8)",
         form: Form::StateSpace,
         needs: Needs {
             rotor: false,
@@ -221,7 +221,7 @@ pub const PAIRS: [PairEntry; 12] = [
         solver: SolverName::P,
         name: "peters-2d-p",
         shorthand: true,
-        summary: "Peters' 2-D finite-state inflow, p method; --states N (1 to 15, best 8 to 10; default 8)",
+        summary: "Peters' 2-D finite-state inflow, p method; --states N (1 to 10, best 8 to 10; default 8)",
     },
     PairEntry {
         theory: TheoryName::Loewy,
