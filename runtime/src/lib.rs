@@ -15,6 +15,7 @@ pub mod error;
 pub mod fan;
 pub mod flutter;
 pub mod hawc2;
+pub mod input_file;
 pub mod linalg;
 pub mod modal;
 pub mod model;

@@ -136,10 +136,13 @@ pub struct Case {
 
 /// Reads and validates a case file, applying overrides first.
 pub fn load(path: &Path, overrides: &[Override]) -> Result<Case, InputError> {
-    let text = std::fs::read_to_string(path).map_err(|e| {
-        InputError::new(path, None, None, format!("cannot read the case file ({e})"))
-    })?;
+    let text = read_text(path)?;
     parse(path, &text, overrides)
+}
+
+/// The text of a case file, at most [`crate::input_file::CASE_LIMIT`] bytes.
+pub fn read_text(path: &Path) -> Result<String, InputError> {
+    crate::input_file::read(path, "case file", crate::input_file::CASE_LIMIT)
 }
 
 /// Parses case text (as read from `path`), applying overrides first.
@@ -188,6 +191,7 @@ fn read(
     };
     raw::check_tables(&table).map_err(invalid)?;
     let raw = raw::read(table).map_err(|(key, msg)| {
+        let key = key.map(|k| as_given(k, overrides));
         locate(
             InputError::new(path, key.as_deref(), None, msg),
             text,
@@ -195,6 +199,18 @@ fn read(
         )
     })?;
     validate::validate(path, raw).map_err(invalid)
+}
+
+/// The key of a reading error as the user gave it: an override that set a
+/// key below it (`structure.segment.x.ei`, read as the key `x` in every
+/// segment) is named itself, not the first entry's `x`.
+fn as_given(key: String, overrides: &[Override]) -> String {
+    let named = |k: &str| k.split('.').filter(|p| p.parse::<usize>().is_err()).count();
+    overrides
+        .iter()
+        .rev()
+        .find(|o| o.covers(&key) && named(&o.key) > named(&key))
+        .map_or(key, |o| o.key.clone())
 }
 
 /// A bad value: its dotted key and what is wrong with it.

@@ -12,7 +12,8 @@ pub struct Override {
 
 impl Override {
     /// Parses `KEY=VALUE`; VALUE is read as a TOML value (number, boolean,
-    /// quoted or bare string).
+    /// quoted or bare string). A list of numbers (`1,2`) is refused: it is
+    /// what `sweep` takes.
     pub fn parse(s: &str) -> Result<Override, String> {
         let (key, value) = s
             .split_once('=')
@@ -20,6 +21,13 @@ impl Override {
         let key = key.trim();
         if key.is_empty() {
             return Err(format!("`--set {s}` has an empty key"));
+        }
+        let numbers = value.split(',').map(|v| parse_value(v.trim()));
+        if value.contains(',') && numbers.clone().all(|v| v.is_integer() || v.is_float()) {
+            return Err(format!(
+                "`--set {s}` gives a list of values; a list belongs to `aeroflutter sweep` \
+                 (one analysis per value): give `{key}` one value here"
+            ));
         }
         Ok(Override {
             key: key.to_string(),
@@ -102,6 +110,13 @@ fn collect_values<'a>(value: &'a toml::Value, parts: &[&str], out: &mut Vec<&'a 
     }
 }
 
+/// Whether a part of a dotted key is meant as an entry's index: it starts
+/// as a number does (`3`, `-1`, `1e20`, `1.5`); only 1 to the entry count
+/// is one. No case key starts so.
+fn looks_like_index(part: &str) -> bool {
+    part.starts_with(|c: char| c.is_ascii_digit() || matches!(c, '-' | '+' | '.'))
+}
+
 /// Sets a dotted key in the table. A key through an array of tables without an
 /// index (`structure.segment.cg_offset`) sets it in every entry; with an index
 /// (`structure.segment.3.cg_offset`, counted from 1) in that entry only.
@@ -122,10 +137,13 @@ fn set_in(table: &mut toml::Table, parts: &[&str], value: &toml::Value) -> Resul
     match entry {
         toml::Value::Table(t) => set_in(t, rest, value),
         toml::Value::Array(items) => {
-            if let Ok(i) = rest[0].parse::<usize>() {
+            if looks_like_index(rest[0]) {
                 let n = items.len();
+                let i = rest[0];
                 let item = i
-                    .checked_sub(1)
+                    .parse::<usize>()
+                    .ok()
+                    .and_then(|i| i.checked_sub(1))
                     .and_then(|i| items.get_mut(i))
                     .ok_or_else(|| {
                         format!(
@@ -201,6 +219,13 @@ mod tests {
             Override::parse(" =1"),
             Err("`--set  =1` has an empty key".to_string())
         );
+        let list = Override::parse("air.density=1, 2.5").unwrap_err();
+        assert!(list.contains("belongs to `aeroflutter sweep`"), "{list}");
+        // A string may hold a comma.
+        assert_eq!(
+            Override::parse("title=a,b").unwrap().value,
+            Value::String("a,b".into())
+        );
     }
 
     #[test]
@@ -241,6 +266,18 @@ mod tests {
                 "`segment` has 3 entries, counted from 1, so there is no entry 0",
             ),
             ("structure.kind.x=1", "`kind` is a value, not a table"),
+            (
+                "structure.segment.-1.chord=1",
+                "`segment` has 3 entries, counted from 1, so there is no entry -1",
+            ),
+            (
+                "structure.segment.1e20.chord=1",
+                "`segment` has 3 entries, counted from 1, so there is no entry 1e20",
+            ),
+            (
+                "structure.segment.100000000000000000000.chord=1",
+                "`segment` has 3 entries, counted from 1, so there is no entry 100000000000000000000",
+            ),
         ] {
             assert_eq!(set(SEGMENTS, spec).unwrap_err(), msg, "{spec}");
         }

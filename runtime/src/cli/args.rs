@@ -208,8 +208,13 @@ pub(crate) enum Command {
         #[arg(long, value_name = "FILE.svg")]
         plot: Option<PathBuf>,
         /// Check the N largest against central differences of two full analyses each (flutter, and divergence where the sweep has it).
-        #[arg(long, value_name = "N", default_value_t = 0)]
-        check: usize,
+        #[arg(
+            long,
+            value_name = "N",
+            default_value_t = 0,
+            allow_negative_numbers = true
+        )]
+        check: i64,
     },
     /// Fan (Campbell) diagram: natural frequencies against rotor speed.
     #[command(

@@ -23,6 +23,7 @@ use std::process::ExitCode;
 static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
 mod args;
+mod interrupt;
 mod sweep;
 
 use args::{Cli, Command, Common, ImportFormat};
@@ -36,6 +37,7 @@ pub(crate) fn positive_integer(file: &Path, option: &str, n: i64) -> Result<usiz
 }
 
 fn main() -> ExitCode {
+    interrupt::clean_up_on_signals();
     aeroflutter::linalg::single_threaded();
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
@@ -88,7 +90,7 @@ fn emit(text: &str) -> Result<(), Error> {
 pub(crate) fn explain(common: &Common, options: &[(&'static str, Override)], e: Error) -> Error {
     let Error::Input(mut e) = e else { return e };
     if e.file == common.case {
-        if let Ok(text) = std::fs::read_to_string(&common.case) {
+        if let Ok(text) = case::read_text(&common.case) {
             e = case::locate(e, &text, &overrides(common, options).unwrap_or_default());
         }
     }
@@ -378,6 +380,15 @@ fn run(cli: &Cli) -> Result<(), Error> {
             plot: plot_path,
             check,
         } => {
+            let check = usize::try_from(*check).map_err(|_| {
+                usage(
+                    &common.case,
+                    "--check",
+                    format!(
+                        "must be a whole number ≥ 0 (how many sensitivities to check), not {check}"
+                    ),
+                )
+            })?;
             let case = load(common, &analysis.overrides(&common.case)?)?;
             analysis.check(&case)?;
             check_outputs(
@@ -393,7 +404,7 @@ fn run(cli: &Cli) -> Result<(), Error> {
             let checks: Vec<report::sensitivity::Check> = s
                 .flutter
                 .iter()
-                .take(*check)
+                .take(check)
                 .map(|e| {
                     use aeroflutter::sensitivity::{central_difference, Boundary, CHECK_STEP};
                     let fd = |b| {

@@ -103,9 +103,7 @@ pub(crate) fn sweep(
     }
     let key = swept.key.as_str();
     let values: Vec<f64> = swept.values.iter().map(|t| t.0).collect();
-    let text = std::fs::read_to_string(file).map_err(|e| {
-        InputError::new(file, None, None, format!("cannot read the case file ({e})"))
-    })?;
+    let text = case::read_text(file)?;
     case::check_numeric_key(&text, key).map_err(|m| usage(file, key, m))?;
     let options = analysis.overrides(file)?;
     let mut overrides = fixed;
@@ -197,9 +195,8 @@ pub(crate) fn merge_shards(files: &[PathBuf], json: bool, csv: Option<&Path>) ->
     let texts = files
         .iter()
         .map(|f| {
-            std::fs::read_to_string(f)
+            aeroflutter::input_file::read(f, "shard", aeroflutter::input_file::SHARD_LIMIT)
                 .map(|t| (f.clone(), t))
-                .map_err(|e| InputError::new(f, None, None, format!("cannot read the shard ({e})")))
         })
         .collect::<Result<Vec<_>, _>>()?;
     let merged = report::study::merge(&texts)?;

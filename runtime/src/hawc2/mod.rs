@@ -131,8 +131,7 @@ pub fn beam_station(
 }
 
 fn read(path: &Path) -> Result<String, InputError> {
-    std::fs::read_to_string(path)
-        .map_err(|e| InputError::new(path, None, None, format!("cannot read the file ({e})")))
+    crate::input_file::read(path, "file", crate::input_file::CASE_LIMIT)
 }
 
 /// The blade body: the one named, else the first `blade…` body with a c2_def.

@@ -3,6 +3,75 @@
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
+use std::sync::{Mutex, PoisonError};
+
+/// The temporary files being written now, for [`remove_temporaries`].
+static TEMPORARIES: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+
+/// Removes every temporary file being written, for a process about to be
+/// ended by a signal (SIGINT, SIGTERM): a write cut off so leaves the old
+/// file as it was and nothing beside it. The list stays locked, so that no
+/// new temporary file appears before the process ends.
+pub fn remove_temporaries() {
+    let list = TEMPORARIES.lock().unwrap_or_else(PoisonError::into_inner);
+    for path in list.iter() {
+        let _ = std::fs::remove_file(path);
+    }
+    std::mem::forget(list);
+}
+
+/// Creates the temporary file `tmp` and lists it, in one step under the
+/// list's lock (a signal between the two would leave it behind).
+fn create_temporary(tmp: &Path) -> std::io::Result<std::fs::File> {
+    let mut list = TEMPORARIES.lock().unwrap_or_else(PoisonError::into_inner);
+    let file = std::fs::OpenOptions::new()
+        .write(true)
+        .create_new(true)
+        .open(tmp)?;
+    list.push(tmp.to_path_buf());
+    Ok(file)
+}
+
+/// Removes `tmp` from the list, and from the disk unless it was renamed
+/// into place.
+fn drop_temporary(tmp: &Path, renamed: bool) {
+    let mut list = TEMPORARIES.lock().unwrap_or_else(PoisonError::into_inner);
+    if !renamed {
+        let _ = std::fs::remove_file(tmp);
+    }
+    list.retain(|p| p != tmp);
+}
+
+/// What makes two paths one file: the same target once every link is
+/// followed (also a link to a file not yet written), or, for files that
+/// exist, the same device and inode (hard links).
+#[derive(Debug, PartialEq)]
+struct Identity {
+    target: PathBuf,
+    #[cfg(unix)]
+    inode: Option<(u64, u64)>,
+}
+
+impl Identity {
+    fn of(target: PathBuf) -> Identity {
+        Identity {
+            #[cfg(unix)]
+            inode: std::fs::metadata(&target).ok().map(|m| {
+                use std::os::unix::fs::MetadataExt;
+                (m.dev(), m.ino())
+            }),
+            target,
+        }
+    }
+
+    fn same(&self, other: &Identity) -> bool {
+        #[cfg(unix)]
+        if self.inode.is_some() && self.inode == other.inode {
+            return true;
+        }
+        self.target == other.target
+    }
+}
 
 /// Checks the output files of one command (option, path) before it runs:
 /// each can be written, none is the case file, and no two name the same
@@ -11,19 +80,20 @@ pub fn check_all<'a>(
     case: &Path,
     outputs: &[(&'a str, Option<&Path>)],
 ) -> Result<(), (&'a str, String)> {
-    let case_file = std::fs::canonicalize(case).ok();
-    let mut seen: Vec<(&str, PathBuf)> = Vec::new();
+    let case_file = target(case).ok().map(Identity::of);
+    let mut seen: Vec<(&str, Identity)> = Vec::new();
     for &(option, path) in outputs {
         let Some(path) = path else { continue };
         let shown = path.display();
-        let file = check(path).map_err(|m| (option, format!("cannot write {shown}: {m}")))?;
-        if case_file.as_ref() == Some(&file) {
+        let file =
+            Identity::of(check(path).map_err(|m| (option, format!("cannot write {shown}: {m}")))?);
+        if case_file.as_ref().is_some_and(|c| c.same(&file)) {
             return Err((
                 option,
                 format!("{shown} is the case file itself; writing it would destroy the case"),
             ));
         }
-        if let Some((other, _)) = seen.iter().find(|(_, f)| *f == file) {
+        if let Some((other, _)) = seen.iter().find(|(_, f)| f.same(&file)) {
             return Err((
                 option,
                 format!("names the same file as {other} ({shown}); give each output its own file"),
@@ -36,8 +106,8 @@ pub fn check_all<'a>(
 
 /// Checks that `path` can be written: its directory exists and takes new
 /// files, and it is not a directory or a read-only file. Returns the file it
-/// names (links followed), to compare outputs with each other and with the
-/// case file.
+/// names (links followed, also a link to a file not yet written), to compare
+/// outputs with each other and with the case file.
 pub fn check(path: &Path) -> Result<PathBuf, String> {
     match std::fs::metadata(path) {
         Ok(m) if m.is_dir() => return Err("it is a directory".into()),
@@ -50,15 +120,11 @@ pub fn check(path: &Path) -> Result<PathBuf, String> {
     }
     let target = target(path)?;
     let probe = temporary(&target)?;
-    std::fs::OpenOptions::new()
-        .write(true)
-        .create_new(true)
-        .open(&probe)
-        .map_err(|e| {
-            let dir = target.parent().unwrap_or(Path::new("."));
-            format!("cannot create a file in {} ({e})", dir.display())
-        })?;
-    let _ = std::fs::remove_file(&probe);
+    create_temporary(&probe).map_err(|e| {
+        let dir = target.parent().unwrap_or(Path::new("."));
+        format!("cannot create a file in {} ({e})", dir.display())
+    })?;
+    drop_temporary(&probe, false);
     Ok(target)
 }
 
@@ -71,27 +137,38 @@ pub fn write(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     }
     let target = target(path).map_err(std::io::Error::other)?;
     let tmp = temporary(&target).map_err(std::io::Error::other)?;
-    let result = std::fs::OpenOptions::new()
-        .write(true)
-        .create_new(true)
-        .open(&tmp)
-        .and_then(|mut file| {
-            file.write_all(bytes)?;
-            file.sync_all()
-        })
+    let mut file = create_temporary(&tmp)?;
+    let result = file
+        .write_all(bytes)
+        .and_then(|()| file.sync_all())
         .and_then(|()| std::fs::rename(&tmp, &target));
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
+    drop_temporary(&tmp, result.is_ok());
     result
 }
 
+/// Links followed in a chain before it is taken for a loop (Linux's limit).
+const MAX_LINKS: usize = 40;
+
 /// The file a path names: the path with its links followed if it exists,
-/// else its directory's (which must exist) joined with its name.
+/// else its directory's (which must exist) joined with its name, after
+/// following a link that points to a file not yet written.
 fn target(path: &Path) -> Result<PathBuf, String> {
     if let Ok(p) = std::fs::canonicalize(path) {
         return Ok(p);
     }
+    let mut path = path.to_path_buf();
+    for _ in 0..MAX_LINKS {
+        match std::fs::read_link(&path) {
+            Ok(to) => path = path.parent().unwrap_or(Path::new("")).join(to),
+            Err(_) => return new_file(&path),
+        }
+    }
+    Err("it is a loop of symbolic links".into())
+}
+
+/// The file a path that does not exist names: its directory (which must
+/// exist, links followed) joined with its name.
+fn new_file(path: &Path) -> Result<PathBuf, String> {
     let name = path.file_name().ok_or("the path has no file name")?;
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d,

@@ -18,7 +18,16 @@ pub(super) fn validate_span(s: &RawStructure, root: f64, tip: f64) -> Result<Spa
         0 => return Err(bad("structure.section", "is missing: give [structure.section], [[structure.segment]] or [[structure.station]]")),
         _ => return Err(bad("structure", "gives more than one of [structure.section], [[structure.segment]] and [[structure.station]]; give one")),
     }
-    let moduli = (s.e_modulus, s.g_modulus);
+    // The moduli of [structure], each sections's default: checked under
+    // their own key, not under the first section that uses them.
+    let modulus = |name: &str, m: Option<f64>| {
+        m.map(|m| positive(&format!("structure.{name}"), m))
+            .transpose()
+    };
+    let moduli = (
+        modulus("e_modulus", s.e_modulus)?,
+        modulus("g_modulus", s.g_modulus)?,
+    );
     let only = |key: &str, sec: &RawSection, allowed: &[&str]| -> Result<(), Invalid> {
         for (name, given) in [
             ("from", sec.from.is_some()),
@@ -281,6 +290,15 @@ mod tests {
             (
                 "structure.section.g_modulus".into(),
                 "is missing (needed with j; it may also be given once in [structure])".into()
+            )
+        );
+        // A bad modulus of [structure] is named there, not in the section.
+        let negative = with(&text, "g_modulus = 2.5e10\n", "g_modulus = -1\n");
+        assert_eq!(
+            err(&negative),
+            (
+                "structure.g_modulus".into(),
+                "must be a positive number, not -1".into()
             )
         );
         let both = with(WING, "ei = 1e4\n", "ei = 1e4\ni_zz = 1\n");
