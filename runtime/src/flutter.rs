@@ -64,6 +64,49 @@ pub(crate) fn failure_summary(
     })
 }
 
+/// Intervals of a gap listed in a warning; past them, a count and the end.
+const LISTED_INTERVALS: usize = 4;
+
+/// Sweep intervals in words, compactly: "Ω = 10.000–12.500 rpm, Ω = 20.000
+/// rpm", the first [`LISTED_INTERVALS`] of them and then how many more up to
+/// where.
+pub(crate) fn intervals_in_words(
+    intervals: &[(f64, f64)],
+    describe: &dyn Fn(f64) -> String,
+) -> String {
+    let interval = |&(a, b): &(f64, f64)| {
+        let (x, y) = (describe(a), describe(b));
+        if a == b {
+            return x;
+        }
+        // "Ω = 10.000 rpm" and "Ω = 12.500 rpm" share the label and unit.
+        let split = |s: &str| {
+            let at = s.rfind("= ").map_or(0, |i| i + 2);
+            let (label, rest) = s.split_at(at);
+            let (number, unit) = rest.split_at(rest.find(' ').unwrap_or(rest.len()));
+            (label.to_string(), number.to_string(), unit.to_string())
+        };
+        match (split(&x), split(&y)) {
+            ((l, n, u), (m, k, v)) if l == m && u == v => format!("{l}{n}–{k}{u}"),
+            _ => format!("{x} to {y}"),
+        }
+    };
+    let listed: Vec<String> = intervals
+        .iter()
+        .take(LISTED_INTERVALS)
+        .map(interval)
+        .collect();
+    let mut out = listed.join(", ");
+    if let (Some(last), true) = (intervals.last(), intervals.len() > LISTED_INTERVALS) {
+        out.push_str(&format!(
+            " and {} more up to {}",
+            intervals.len() - LISTED_INTERVALS,
+            describe(last.1)
+        ));
+    }
+    out
+}
+
 /// The flutter points inside [from, to], the verdict, and the warnings of a
 /// trace (`describe` names a sweep parameter).
 pub(crate) fn conclude(
@@ -79,11 +122,11 @@ pub(crate) fn conclude(
     for g in &trace.gaps {
         let kind = trace.branches[g.mode - 1].kind.name();
         warnings.push(format!(
-            "mode {} ({kind}) has no oscillatory root at {} of {} sweep points (from {}: overdamped, or its iteration did not converge); it is shown as a gap there",
+            "mode {} ({kind}) has no oscillatory root at {} of {} sweep points ({}: overdamped, or its iteration did not converge); it is shown as a gap there",
             g.mode,
             g.points,
             trace.parameters.len(),
-            describe(g.first)
+            intervals_in_words(&g.intervals, describe)
         ));
     }
     for j in &trace.jumps {
@@ -273,6 +316,29 @@ mod tests {
         assert!(
             (k / pk - 1.0).abs() < 1e-4,
             "modified k {k} vs p-k {pk} rad/s"
+        );
+    }
+
+    /// Gap intervals are listed with one label and unit each, single points
+    /// alone, and past four as a count up to the last point.
+    #[test]
+    fn gap_intervals_are_listed_compactly() {
+        let rpm = |p: f64| format!("Ω = {p:.3} rpm");
+        let runs = [(10.0, 12.5), (20.0, 20.0), (27.5, 30.0)];
+        assert_eq!(
+            super::intervals_in_words(&runs, &rpm),
+            "Ω = 10.000–12.500 rpm, Ω = 20.000 rpm, Ω = 27.500–30.000 rpm"
+        );
+        let k = |p: f64| format!("1/k = {p:.4}");
+        assert_eq!(
+            super::intervals_in_words(&[(1.0, 2.0)], &k),
+            "1/k = 1.0000–2.0000"
+        );
+        let many: Vec<(f64, f64)> = (0..7).map(|i| (i as f64, i as f64 + 0.5)).collect();
+        let m_s = |p: f64| format!("{p:.2} m/s");
+        assert_eq!(
+            super::intervals_in_words(&many, &m_s),
+            "0.00–0.50 m/s, 1.00–1.50 m/s, 2.00–2.50 m/s, 3.00–3.50 m/s and 3 more up to 6.50 m/s"
         );
     }
 }

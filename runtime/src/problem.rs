@@ -156,7 +156,7 @@ fn method<'a>(
 impl<'a> FlutterProblem<'a> {
     /// The problem of a model with validated settings; with
     /// `expansion.modes`, on the modal coordinates of [`ModalBasis`].
-    pub fn new(model: &'a Model<'a>, settings: FlutterSettings) -> Result<Self, Error> {
+    pub fn new(model: &'a Model<'a>, mut settings: FlutterSettings) -> Result<Self, Error> {
         let (theory, solver) = method(model, &settings)?;
         let schedule = Schedule {
             variable: settings.sweep.variable,
@@ -171,6 +171,14 @@ impl<'a> FlutterProblem<'a> {
             .expansion
             .modes
             .map(|n| ModalBasis::new(&modes, n));
+        let analysed = model
+            .case
+            .expansion
+            .modes
+            .map_or(modes.len(), |n| n.min(modes.len()));
+        settings
+            .warnings
+            .extend(unused_mode_damping(model.case.mode_damping.len(), analysed));
         if let Some(basis) = &modal {
             // The start shapes in modal coordinates η = ΦᵀMq.
             for (shape, m) in start.shapes.iter_mut().zip(&modes) {
@@ -320,6 +328,18 @@ impl Plant for FlutterProblem<'_> {
             r.reduced_frequency = (u > 0.0).then(|| self.reference_half_chord * r.frequency / u);
         }
     }
+}
+
+/// The warning on a `structure.mode_damping` longer than the `modes` natural
+/// modes of the analysis: the entries beyond them damp nothing.
+fn unused_mode_damping(entries: usize, modes: usize) -> Option<String> {
+    (entries > modes).then(|| {
+        format!(
+            "structure.mode_damping has {entries} entries but the structure has {modes} natural modes: \
+             the first {modes} are used and the other {} ignored",
+            entries - modes
+        )
+    })
 }
 
 /// The half chord that defines k: the span average ∫ b dr / L.

@@ -7,7 +7,7 @@ use aeroflutter::model::Model;
 use aeroflutter::operating::rpm_to_rad_s;
 use aeroflutter::parameter_sweep::Shard;
 use aeroflutter::report;
-use aeroflutter::report::documents::{to_json, FanDocument, FlutterDocument, ModesDocument};
+use aeroflutter::report::documents::{self, FanDocument, FlutterDocument, ModesDocument};
 use aeroflutter::report::{output, plot};
 use clap::Parser;
 use std::fmt::Display;
@@ -77,7 +77,19 @@ fn clap_exit(e: &clap::Error) -> ExitCode {
 /// ends quietly; any other failure (a full device) is an error.
 fn emit(text: &str) -> Result<(), Error> {
     let mut out = std::io::stdout().lock();
-    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+    written(out.write_all(text.as_bytes()).and_then(|()| out.flush()))
+}
+
+/// Writes a JSON document on stdout as it is serialized, through a buffer
+/// ([`documents::write_json`]); failures as in [`emit`].
+fn emit_json(doc: &impl serde::Serialize) -> Result<(), Error> {
+    let mut out = std::io::BufWriter::with_capacity(1 << 16, std::io::stdout().lock());
+    written(documents::write_json(&mut out, doc).and_then(|()| out.flush()))
+}
+
+/// The outcome of a write to stdout: a closed pipe is no error.
+fn written(result: std::io::Result<()>) -> Result<(), Error> {
+    match result {
         Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(Error::Analysis(
             AnalysisError(format!("cannot write to standard output ({e})")),
         )),
@@ -292,7 +304,7 @@ fn run(cli: &Cli) -> Result<(), Error> {
                 write_file(path, svg.as_bytes())?;
             }
             if common.json {
-                emit(&to_json(&ModesDocument::new(&model, modes)))
+                emit_json(&ModesDocument::new(&model, modes))
             } else {
                 emit(&report::modes::table(&case, omega, modes))
             }
@@ -340,7 +352,7 @@ fn run(cli: &Cli) -> Result<(), Error> {
                 write_file(path, text.as_bytes())?;
             }
             if common.json {
-                emit(&to_json(&FlutterDocument::new(&case, &analysis)))
+                emit_json(&FlutterDocument::new(&case, &analysis))
             } else {
                 emit(&report::flutter::table(&case, &analysis))
             }
@@ -438,9 +450,9 @@ fn run(cli: &Cli) -> Result<(), Error> {
                 write_file(path, text.as_bytes())?;
             }
             if common.json {
-                emit(&to_json(&report::sensitivity::SensitivityDocument::new(
+                emit_json(&report::sensitivity::SensitivityDocument::new(
                     &case, &s, &checks,
-                )))
+                ))
             } else {
                 emit(&report::sensitivity::table(&case, &s, &checks))
             }
@@ -496,7 +508,7 @@ fn fan(
         write_file(path, text.as_bytes())?;
     }
     if common.json {
-        emit(&to_json(&FanDocument::new(&fan)))
+        emit_json(&FanDocument::new(&fan))
     } else {
         emit(&report::fan::table(&fan, count))
     }

@@ -6,12 +6,12 @@ use aeroflutter::error::{AnalysisError, Error, InputError};
 use aeroflutter::flutter::FlutterAnalysis;
 use aeroflutter::parameter_sweep::{self, Shard, SweptKey};
 use aeroflutter::report;
-use aeroflutter::report::documents::{to_json, StudyDocument};
+use aeroflutter::report::documents::StudyDocument;
 use aeroflutter::report::plot;
 use std::path::{Path, PathBuf};
 
 use super::args::{Common, MethodArgs};
-use super::{check_outputs, emit, explain, plot_error, say, usage, write_file};
+use super::{check_outputs, emit, emit_json, explain, plot_error, say, usage, write_file};
 
 /// The swept key and its values, and the fixed overrides, from the --set options.
 fn sweep_overrides(common: &Common) -> Result<(SweptKey, Vec<Override>), Error> {
@@ -171,7 +171,7 @@ pub(crate) fn sweep(
         Some(s) if common.json => {
             let lines = |t: &str| t.lines().map(str::to_string).collect();
             let csv = report::study::csv(key, a0.variable, &values, &runs);
-            emit(&to_json(&report::study::ShardDocument {
+            emit_json(&report::study::ShardDocument {
                 study,
                 shard: report::study::ShardInfo {
                     index: s.index,
@@ -180,9 +180,9 @@ pub(crate) fn sweep(
                     table: lines(&table),
                     csv: lines(&csv),
                 },
-            }))
+            })
         }
-        _ if common.json => emit(&to_json(&study)),
+        _ if common.json => emit_json(&study),
         _ => emit(&table),
     }
 }

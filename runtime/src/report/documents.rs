@@ -1,7 +1,7 @@
 //! The JSON documents of the commands (DESIGN.md, "Command line"), as
 //! `Serialize` types: what each key holds is said once, in its type.
 
-use super::flutter::{display_speed, variable_label};
+use super::flutter::{display_parameter, display_root_speed, variable_label};
 use crate::case::{Case, Kind, SweepVariable};
 use crate::error::Error;
 use crate::fan::Fan;
@@ -235,6 +235,9 @@ pub struct GapEntry {
     pub points: usize,
     /// The first sweep point of the gap, in the case's unit.
     pub first: f64,
+    /// Each run of consecutive sweep points without a root: its first and
+    /// last point, in the case's unit.
+    pub intervals: Vec<[f64; 2]>,
 }
 
 /// What the p-k or modified k iteration spent: full eigen solves and Newton
@@ -302,8 +305,8 @@ impl<'a> FlutterDocument<'a> {
             sweep: SweepRange {
                 variable,
                 unit,
-                from: display_speed(v, a.from),
-                to: display_speed(v, a.to),
+                from: display_parameter(v, a.from),
+                to: display_parameter(v, a.to),
             },
             flutter: a
                 .flutter
@@ -322,7 +325,16 @@ impl<'a> FlutterDocument<'a> {
                     .map(|b| RootColumns {
                         mode: b.mode,
                         kind: b.kind,
-                        speed: column(b, &|r| Some(display_speed(v, r.speed))),
+                        speed: b
+                            .roots
+                            .iter()
+                            .zip(&a.trace.parameters)
+                            .map(|(r, &p)| {
+                                r.as_ref()
+                                    .map(|r| display_root_speed(v, p, r.speed))
+                                    .filter(|x| x.is_finite())
+                            })
+                            .collect(),
                         frequency_rad_s: column(b, &|r| Some(r.frequency)),
                         damping_g: column(b, &|r| Some(r.damping)),
                         sigma_1_s: column(b, &|r| r.sigma),
@@ -348,7 +360,7 @@ impl<'a> FlutterDocument<'a> {
                 Verdict::UnstableAtStart { mode, damping } => VerdictEntry::UnstableAtStart {
                     mode,
                     damping,
-                    at: display_speed(v, a.from),
+                    at: display_parameter(v, a.from),
                 },
             },
             gaps: a
@@ -358,7 +370,12 @@ impl<'a> FlutterDocument<'a> {
                 .map(|g| GapEntry {
                     mode: g.mode,
                     points: g.points,
-                    first: display_speed(v, g.first),
+                    first: display_parameter(v, g.first),
+                    intervals: g
+                        .intervals
+                        .iter()
+                        .map(|&(x, y)| [display_parameter(v, x), display_parameter(v, y)])
+                        .collect(),
                 })
                 .collect(),
             eigen_solves: a.trace.solves,
@@ -433,8 +450,16 @@ impl<'a> StudyDocument<'a> {
 
 /// Pretty JSON and a final newline.
 pub fn to_json(doc: &impl Serialize) -> String {
-    format!(
-        "{}\n",
-        serde_json::to_string_pretty(doc).unwrap_or_default()
-    )
+    let mut out = Vec::new();
+    // Writing to memory fails only where serializing does, which these
+    // documents do not (their maps have string keys).
+    let _ = write_json(&mut out, doc);
+    String::from_utf8(out).unwrap_or_default()
+}
+
+/// Writes pretty JSON and a final newline to `out` as it is serialized: a
+/// document of 10⁵ sweep points is never held whole as text.
+pub fn write_json(out: &mut impl std::io::Write, doc: &impl Serialize) -> std::io::Result<()> {
+    serde_json::to_writer_pretty(&mut *out, doc)?;
+    out.write_all(b"\n")
 }

@@ -24,6 +24,32 @@ pub fn display_speed(v: SweepVariable, speed: f64) -> f64 {
     }
 }
 
+/// Significant digits of a sweep parameter in the reports.
+const GRID_DIGITS: usize = 12;
+
+/// A sweep parameter in the unit the case sweeps in, rounded to
+/// [`GRID_DIGITS`] significant digits: the grid value the case meant (10 rpm,
+/// not the 9.999999999999998 of rpm → rad/s → rpm). Refined points (flutter,
+/// divergence) are no grid values and keep every digit ([`display_speed`]).
+pub fn display_parameter(v: SweepVariable, parameter: f64) -> f64 {
+    let x = display_speed(v, parameter);
+    if !x.is_finite() {
+        return x;
+    }
+    format!("{x:.*e}", GRID_DIGITS - 1).parse().unwrap_or(x)
+}
+
+/// A root's place in the reports: the sweep parameter's grid value where the
+/// root lies at the parameter (p-type sweeps), else its own speed (the k
+/// method's speed follows from 1/k and the root).
+pub fn display_root_speed(v: SweepVariable, parameter: f64, speed: f64) -> f64 {
+    if speed == parameter {
+        display_parameter(v, parameter)
+    } else {
+        display_speed(v, speed)
+    }
+}
+
 /// One line: where the boundary is, or why there is none in the sweep.
 pub fn summary(a: &FlutterAnalysis) -> String {
     let (_, unit) = variable_label(a.variable);
@@ -53,8 +79,36 @@ pub fn summary(a: &FlutterAnalysis) -> String {
         (Verdict::Incomplete { failed, points }, _) => format!(
             "No flutter found between {from:.2} and {to:.2} {unit}, but {failed} of {points} sweep points could not be solved (see the warnings): the sweep cannot show there is none"
         ),
-        _ => format!("No flutter between {from:.2} and {to:.2} {unit}"),
+        _ => format!(
+            "No flutter between {from:.2} and {to:.2} {unit}{}",
+            reach(a).unwrap_or_default()
+        ),
     }
+}
+
+/// How far a sweep without flutter reached: the reduced frequencies of the
+/// tracked modes at its last point and the least damped mode there, and the
+/// key to extend (k = b ω / U falls as the sweep goes on).
+fn reach(a: &FlutterAnalysis) -> Option<String> {
+    let ends: Vec<(usize, f64, f64)> = a
+        .trace
+        .branches
+        .iter()
+        .filter_map(|b| {
+            let r = b.roots.iter().flatten().rfind(|r| r.speed <= a.to)?;
+            Some((b.mode, r.reduced_frequency?, r.damping))
+        })
+        .filter(|(_, k, g)| k.is_finite() && g.is_finite())
+        .collect();
+    let k_lo = ends.iter().map(|e| e.1).reduce(f64::min)?;
+    let k_hi = ends.iter().map(|e| e.1).reduce(f64::max)?;
+    let (mode, _, g) = ends
+        .iter()
+        .copied()
+        .reduce(|x, y| if y.2 > x.2 { y } else { x })?;
+    Some(format!(
+        ": at its end the tracked modes reach k = {k_lo:.3} to {k_hi:.3}, the least damped, mode {mode}, g = {g:.4}; to search on, raise sweep.to (k falls as it rises)"
+    ))
 }
 
 /// The terminal table of flutter and divergence points.
@@ -147,7 +201,7 @@ pub fn csv(a: &FlutterAnalysis) -> String {
                 if !a.method.is_k_type() {
                     out.push_str(&format!(
                         "{},{},{},,,,,\n",
-                        display_speed(a.variable, parameter),
+                        display_parameter(a.variable, parameter),
                         b.mode,
                         b.kind.name()
                     ));
@@ -159,7 +213,7 @@ pub fn csv(a: &FlutterAnalysis) -> String {
             }
             out.push_str(&format!(
                 "{},{},{},{},{},{},{},{}\n",
-                display_speed(a.variable, r.speed),
+                display_root_speed(a.variable, parameter, r.speed),
                 b.mode,
                 b.kind.name(),
                 r.frequency,

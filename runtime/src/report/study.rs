@@ -123,6 +123,49 @@ struct ShardFile {
     shard: ShardInfo,
 }
 
+/// The swept value of a shard's entry, as read back.
+#[derive(Deserialize)]
+struct EntryValue {
+    value: f64,
+}
+
+/// Checks a shard's values as the sweep checks its own: finite numbers, and
+/// each entry's `value` the unsharded sweep's value at its place (`part`).
+fn check_values(
+    path: &Path,
+    s: &ShardFile,
+    part: std::ops::Range<usize>,
+) -> Result<(), InputError> {
+    let bad = |key: String, m: String| InputError::new(path, Some(&key), None, m);
+    if let Some((i, v)) = s
+        .shard
+        .values
+        .iter()
+        .enumerate()
+        .find(|(_, v)| !v.is_finite())
+    {
+        return Err(bad(
+            format!("shard.values.{}", i + 1),
+            format!("must be a finite number, not {v}"),
+        ));
+    }
+    for (i, (entry, expected)) in s.sweep.iter().zip(&s.shard.values[part]).enumerate() {
+        let key = format!("sweep.{}.value", i + 1);
+        let read: EntryValue = serde_json::from_str(entry.get())
+            .map_err(|e| bad(key.clone(), format!("must be a finite number ({e})")))?;
+        if read.value != *expected {
+            return Err(bad(
+                key,
+                format!(
+                    "is {}, not the value {expected} the shard's `shard.values` give it",
+                    read.value
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// The unsharded study rebuilt from its shards.
 #[derive(Debug, PartialEq)]
 pub struct MergedStudy {
@@ -198,17 +241,8 @@ pub fn merge(files: &[(PathBuf, String)]) -> Result<MergedStudy, InputError> {
         if s.shard.csv.first() != first.shard.csv.first() {
             return Err(differs("shard.csv"));
         }
-        let part = Shard {
-            index: s.shard.index,
-            count,
-        }
-        .range(s.shard.values.len())
-        .map_err(|m| InputError::new(path, Some("shard.count"), None, m))?;
-        if s.shard.index == 0
-            || s.sweep.len() != part.len()
-            || s.shard.table.len() != part.len() + 1
-        {
-            return Err(InputError::new(
+        let not_a_shard = || {
+            InputError::new(
                 path,
                 Some("shard.index"),
                 None,
@@ -217,8 +251,21 @@ pub fn merge(files: &[(PathBuf, String)]) -> Result<MergedStudy, InputError> {
                     s.shard.index,
                     s.shard.values.len()
                 ),
-            ));
+            )
+        };
+        if s.shard.index == 0 {
+            return Err(not_a_shard());
         }
+        let part = Shard {
+            index: s.shard.index,
+            count,
+        }
+        .range(s.shard.values.len())
+        .map_err(|m| InputError::new(path, Some("shard.count"), None, m))?;
+        if s.sweep.len() != part.len() || s.shard.table.len() != part.len() + 1 {
+            return Err(not_a_shard());
+        }
+        check_values(path, s, part)?;
     }
     for pair in shards.windows(2) {
         if pair[0].1.shard.index == pair[1].1.shard.index {

@@ -28,6 +28,9 @@ pub struct Gap {
     pub points: usize,
     /// The first such sweep parameter.
     pub first: f64,
+    /// The runs of consecutive sweep points without a root: the first and
+    /// last parameter of each, in order.
+    pub intervals: Vec<(f64, f64)>,
 }
 
 /// A flutter point where a mode's damping jumps across zero: the iteration
@@ -294,10 +297,18 @@ pub fn trace(solver: &dyn RootSolver, parameters: &[f64], start: &StartModes) ->
     for (j, roots) in tracked.into_iter().enumerate() {
         let missing: Vec<usize> = (0..roots.len()).filter(|&k| roots[k].is_none()).collect();
         if let Some(&k) = missing.first() {
+            let mut intervals: Vec<(f64, f64)> = Vec::new();
+            for (n, &i) in missing.iter().enumerate() {
+                match intervals.last_mut() {
+                    Some(run) if n > 0 && missing[n - 1] + 1 == i => run.1 = solved[i],
+                    _ => intervals.push((solved[i], solved[i])),
+                }
+            }
             gaps.push(Gap {
                 mode: j + 1,
                 points: missing.len(),
                 first: solved[k],
+                intervals,
             });
         }
         branches.push(Branch {
@@ -660,7 +671,8 @@ mod tests {
             vec![Gap {
                 mode: 1,
                 points: 1,
-                first: 1.0
+                first: 1.0,
+                intervals: vec![(1.0, 1.0)],
             }]
         );
     }
@@ -717,8 +729,22 @@ mod tests {
             }
             for b in &t.branches {
                 let missing = b.roots.iter().filter(|r| r.is_none()).count();
-                let gap = t.gaps.iter().find(|g| g.mode == b.mode).map_or(0, |g| g.points);
-                prop_assert_eq!(gap, missing);
+                let gap = t.gaps.iter().find(|g| g.mode == b.mode);
+                prop_assert_eq!(gap.map_or(0, |g| g.points), missing);
+                // The intervals hold exactly the missing points, in runs.
+                if let Some(g) = gap {
+                    let at = |p: f64| t.parameters.iter().position(|&q| q == p).expect("solved");
+                    let mut covered = 0;
+                    let mut last = None;
+                    for &(a, z) in &g.intervals {
+                        let (i, j) = (at(a), at(z));
+                        prop_assert!(i <= j && last.is_none_or(|l| l + 1 < i));
+                        prop_assert!((i..=j).all(|k| b.roots[k].is_none()));
+                        covered += j - i + 1;
+                        last = Some(j);
+                    }
+                    prop_assert_eq!(covered, missing);
+                }
             }
         }
     }
