@@ -43,7 +43,7 @@ const ROWS: &[Row] = &[
     row(G, "title = \"Goland wing\"", "title = \"Goland", 2, &["is not valid TOML"]),
     // Wrong types.
     row(G, "ei = 9.77e6", "ei = \"stiff\"", 2, &["key `structure.section.ei`", "{line:ei =}"]),
-    row(G, "[air]", "air = 1\n[air]", 2, &["is not valid TOML"]),
+    row(G, "[air]", "air = 1\n[air]", 2, &["key `expansion.air`", "is not a case key"]),
     row(G, "bending_terms = 8", "bending_terms = 8.5", 2, &["key `expansion.bending_terms`"]),
     // Negative, NaN and infinite values.
     row(G, "chord = 1.8288", "chord = -1.0", 2, &["key `structure.section.chord`", "must be a positive number"]),
@@ -137,7 +137,7 @@ fn files_that_are_no_case_text_are_refused() {
             "more than 64 MiB, more than a case file may hold",
         ),
         (s(&binary), "it is not UTF-8 text: byte 13 is not"),
-        (s(&empty), "is missing"),
+        (s(&empty), "`structure`"),
         (s(&dir), "cannot read the case file"),
     ] {
         for command in ["modes", "flutter"] {

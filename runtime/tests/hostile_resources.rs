@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{case, run, stderr};
+use common::{case, run, scratch_dir, shipped_with, stderr, write_case};
 
 type Row = (&'static [&'static str], i32, &'static str);
 
@@ -76,16 +76,13 @@ fn every_hostile_resource_request_is_bounded() {
 #[test]
 fn a_huge_mode_damping_table_is_warned_of() {
     let list = vec!["0.01"; 100_000].join(",");
-    let set = format!("structure.mode_damping=[{list}]");
-    let g = case("goland.toml");
-    let o = run(&[
-        "flutter",
-        g.to_str().unwrap(),
-        "--set",
-        &set,
-        "--set",
-        "sweep.points=11",
-    ]);
+    let text = shipped_with(
+        "goland.toml",
+        "length = 6.096",
+        &format!("length = 6.096\nmode_damping = [{list}]"),
+    );
+    let g = write_case(&scratch_dir("hostile-damping"), "goland.toml", &text);
+    let o = run(&["flutter", g.to_str().unwrap(), "--set", "sweep.points=11"]);
     let e = stderr(&o);
     assert_eq!(o.status.code(), Some(0), "{e}");
     assert!(
