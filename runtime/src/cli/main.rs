@@ -7,7 +7,7 @@ use aeroflutter::model::Model;
 use aeroflutter::operating::rpm_to_rad_s;
 use aeroflutter::parameter_sweep::Shard;
 use aeroflutter::report;
-use aeroflutter::report::documents::{to_json, FanDocument, FlutterDocument, ModesDocument};
+use aeroflutter::report::documents::{self, FanDocument, FlutterDocument, ModesDocument};
 use aeroflutter::report::{output, plot};
 use clap::Parser;
 use std::fmt::Display;
@@ -23,6 +23,7 @@ use std::process::ExitCode;
 static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
 mod args;
+mod interrupt;
 mod sweep;
 
 use args::{Cli, Command, Common, ImportFormat};
@@ -36,6 +37,7 @@ pub(crate) fn positive_integer(file: &Path, option: &str, n: i64) -> Result<usiz
 }
 
 fn main() -> ExitCode {
+    interrupt::clean_up_on_signals();
     aeroflutter::linalg::single_threaded();
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
@@ -75,7 +77,19 @@ fn clap_exit(e: &clap::Error) -> ExitCode {
 /// ends quietly; any other failure (a full device) is an error.
 fn emit(text: &str) -> Result<(), Error> {
     let mut out = std::io::stdout().lock();
-    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+    written(out.write_all(text.as_bytes()).and_then(|()| out.flush()))
+}
+
+/// Writes a JSON document on stdout as it is serialized, through a buffer
+/// ([`documents::write_json`]); failures as in [`emit`].
+fn emit_json(doc: &impl serde::Serialize) -> Result<(), Error> {
+    let mut out = std::io::BufWriter::with_capacity(1 << 16, std::io::stdout().lock());
+    written(documents::write_json(&mut out, doc).and_then(|()| out.flush()))
+}
+
+/// The outcome of a write to stdout: a closed pipe is no error.
+fn written(result: std::io::Result<()>) -> Result<(), Error> {
+    match result {
         Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(Error::Analysis(
             AnalysisError(format!("cannot write to standard output ({e})")),
         )),
@@ -88,7 +102,7 @@ fn emit(text: &str) -> Result<(), Error> {
 pub(crate) fn explain(common: &Common, options: &[(&'static str, Override)], e: Error) -> Error {
     let Error::Input(mut e) = e else { return e };
     if e.file == common.case {
-        if let Ok(text) = std::fs::read_to_string(&common.case) {
+        if let Ok(text) = case::read_text(&common.case) {
             e = case::locate(e, &text, &overrides(common, options).unwrap_or_default());
         }
     }
@@ -290,7 +304,7 @@ fn run(cli: &Cli) -> Result<(), Error> {
                 write_file(path, svg.as_bytes())?;
             }
             if common.json {
-                emit(&to_json(&ModesDocument::new(&model, modes)))
+                emit_json(&ModesDocument::new(&model, modes))
             } else {
                 emit(&report::modes::table(&case, omega, modes))
             }
@@ -338,7 +352,7 @@ fn run(cli: &Cli) -> Result<(), Error> {
                 write_file(path, text.as_bytes())?;
             }
             if common.json {
-                emit(&to_json(&FlutterDocument::new(&case, &analysis)))
+                emit_json(&FlutterDocument::new(&case, &analysis))
             } else {
                 emit(&report::flutter::table(&case, &analysis))
             }
@@ -378,6 +392,15 @@ fn run(cli: &Cli) -> Result<(), Error> {
             plot: plot_path,
             check,
         } => {
+            let check = usize::try_from(*check).map_err(|_| {
+                usage(
+                    &common.case,
+                    "--check",
+                    format!(
+                        "must be a whole number ≥ 0 (how many sensitivities to check), not {check}"
+                    ),
+                )
+            })?;
             let case = load(common, &analysis.overrides(&common.case)?)?;
             analysis.check(&case)?;
             check_outputs(
@@ -393,7 +416,7 @@ fn run(cli: &Cli) -> Result<(), Error> {
             let checks: Vec<report::sensitivity::Check> = s
                 .flutter
                 .iter()
-                .take(*check)
+                .take(check)
                 .map(|e| {
                     use aeroflutter::sensitivity::{central_difference, Boundary, CHECK_STEP};
                     let fd = |b| {
@@ -427,9 +450,9 @@ fn run(cli: &Cli) -> Result<(), Error> {
                 write_file(path, text.as_bytes())?;
             }
             if common.json {
-                emit(&to_json(&report::sensitivity::SensitivityDocument::new(
+                emit_json(&report::sensitivity::SensitivityDocument::new(
                     &case, &s, &checks,
-                )))
+                ))
             } else {
                 emit(&report::sensitivity::table(&case, &s, &checks))
             }
@@ -485,7 +508,7 @@ fn fan(
         write_file(path, text.as_bytes())?;
     }
     if common.json {
-        emit(&to_json(&FanDocument::new(&fan)))
+        emit_json(&FanDocument::new(&fan))
     } else {
         emit(&report::fan::table(&fan, count))
     }

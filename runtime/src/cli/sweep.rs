@@ -6,12 +6,12 @@ use aeroflutter::error::{AnalysisError, Error, InputError};
 use aeroflutter::flutter::FlutterAnalysis;
 use aeroflutter::parameter_sweep::{self, Shard, SweptKey};
 use aeroflutter::report;
-use aeroflutter::report::documents::{to_json, StudyDocument};
+use aeroflutter::report::documents::StudyDocument;
 use aeroflutter::report::plot;
 use std::path::{Path, PathBuf};
 
 use super::args::{Common, MethodArgs};
-use super::{check_outputs, emit, explain, plot_error, say, usage, write_file};
+use super::{check_outputs, emit, emit_json, explain, plot_error, say, usage, write_file};
 
 /// The swept key and its values, and the fixed overrides, from the --set options.
 fn sweep_overrides(common: &Common) -> Result<(SweptKey, Vec<Override>), Error> {
@@ -103,9 +103,7 @@ pub(crate) fn sweep(
     }
     let key = swept.key.as_str();
     let values: Vec<f64> = swept.values.iter().map(|t| t.0).collect();
-    let text = std::fs::read_to_string(file).map_err(|e| {
-        InputError::new(file, None, None, format!("cannot read the case file ({e})"))
-    })?;
+    let text = case::read_text(file)?;
     case::check_numeric_key(&text, key).map_err(|m| usage(file, key, m))?;
     let options = analysis.overrides(file)?;
     let mut overrides = fixed;
@@ -173,7 +171,7 @@ pub(crate) fn sweep(
         Some(s) if common.json => {
             let lines = |t: &str| t.lines().map(str::to_string).collect();
             let csv = report::study::csv(key, a0.variable, &values, &runs);
-            emit(&to_json(&report::study::ShardDocument {
+            emit_json(&report::study::ShardDocument {
                 study,
                 shard: report::study::ShardInfo {
                     index: s.index,
@@ -182,9 +180,9 @@ pub(crate) fn sweep(
                     table: lines(&table),
                     csv: lines(&csv),
                 },
-            }))
+            })
         }
-        _ if common.json => emit(&to_json(&study)),
+        _ if common.json => emit_json(&study),
         _ => emit(&table),
     }
 }
@@ -197,9 +195,8 @@ pub(crate) fn merge_shards(files: &[PathBuf], json: bool, csv: Option<&Path>) ->
     let texts = files
         .iter()
         .map(|f| {
-            std::fs::read_to_string(f)
+            aeroflutter::input_file::read(f, "shard", aeroflutter::input_file::SHARD_LIMIT)
                 .map(|t| (f.clone(), t))
-                .map_err(|e| InputError::new(f, None, None, format!("cannot read the shard ({e})")))
         })
         .collect::<Result<Vec<_>, _>>()?;
     let merged = report::study::merge(&texts)?;
