@@ -153,7 +153,7 @@ pub(super) struct RawExpansion {
     pub(super) method: Option<ExpansionMethod>,
     /// "legendre" (default): x^p × shifted Legendre, well conditioned |
     /// "monomial": the theory's powers of x, the same space, ill-conditioned
-    /// beyond about 10 terms.
+    /// enough that from about 9 terms per family the case is refused.
     pub(super) basis: Option<BasisKind>,
     /// Number of bending (flap) shape functions; default 10 (Rayleigh–Ritz,
     /// up to the maximum), at most 2 for Galerkin.
