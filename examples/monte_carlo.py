@@ -1,13 +1,18 @@
 """Monte Carlo flutter study on Dask distributed: how far the flutter boundary
 moves when the section properties scatter.
 
+Needs the examples' extras besides the package: pip install "./python[examples]"
+(matplotlib, dask and distributed).
+
     python examples/monte_carlo.py [CASE] [--samples N] [--seed S] [--scatter 0.05]
         [--method M] [--segments K] [--workers W | --scheduler ADDRESS]
         [--plot FILE.png] [--json FILE.json]
 
 Each sample multiplies EI, GJ, the mass per length and the cg offset from the
 elastic axis of every segment (or station) by its own factor 1 + s·N(0, 1)
-(s = --scatter, default 5 %), drawn from one seeded numpy Generator; a case
+(s = --scatter, a standard deviation, default 5 %: a 1σ scatter, so that
+about a third of the factors lie beyond ±5 %), drawn from one seeded numpy
+Generator; a case
 with one uniform section is first cut into --segments equal segments (default
 4), so that the scatter varies along the span. The polar inertia, chord and
 elastic axis are kept. Every sample is one flutter analysis, a Dask task keyed
@@ -19,7 +24,12 @@ Without --scheduler the script starts a LocalCluster of --workers processes
 (default: one per core); with --scheduler ADDRESS (e.g. tcp://host:8786) it
 uses that cluster, whose workers must have the aeroflutter package installed.
 It prints the mean, the standard deviation and the 1 % quantile of the
-flutter speed and draws their histogram (matplotlib, Agg backend).
+flutter speed and draws their histogram (matplotlib, Agg backend). The 1 %
+quantile comes with its exact 95 % confidence interval from the order
+statistics (the number of samples below the true quantile is binomial): from
+few samples it has no lower bound (20 samples: the quantile lies below the
+second smallest with 98 % confidence, and may lie below the smallest), so
+take several hundred samples before reading it.
 """
 
 import argparse
@@ -31,14 +41,21 @@ import time
 import tomllib
 from pathlib import Path
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from distributed import Client, LocalCluster  # noqa: E402
+import aeroflutter
 
-import aeroflutter  # noqa: E402
+try:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from distributed import Client, LocalCluster
+except ImportError as e:
+    raise SystemExit(
+        f"examples/monte_carlo.py needs matplotlib and dask distributed ({e}): "
+        'pip install "./python[examples]"'
+    ) from e
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -168,6 +185,7 @@ def study(
         "mean": float(found.mean()) if found.size else math.nan,
         "std": float(found.std(ddof=1)) if found.size > 1 else math.nan,
         "q01": float(np.quantile(found, 0.01)) if found.size else math.nan,
+        "q01_interval": quantile_interval(found, 0.01),
         "min": float(found.min()) if found.size else math.nan,
         "max": float(found.max()) if found.size else math.nan,
     }
@@ -190,6 +208,45 @@ def study(
     }
 
 
+def quantile_interval(
+    values: np.ndarray, q: float, level: float = 0.95
+) -> tuple[float | None, float | None, float]:
+    """The order-statistic confidence interval of the q quantile of the
+    distribution the samples `values` come from: (x_(j), x_(k), coverage)
+    with P(x_(j) <= quantile < x_(k)) = coverage >= level, exact for any
+    continuous distribution, since the count of samples below the quantile
+    is binomial (n, q). An end that the samples cannot bound is None."""
+    x = np.sort(values)
+    n = x.size
+    cdf, pmf = [0.0], (1 - q) ** n  # cdf[m + 1] = P(B <= m), B ~ Binomial(n, q)
+    for m in range(n + 1):
+        cdf.append(cdf[-1] + pmf)
+        pmf *= (n - m) / (m + 1) * q / (1 - q)
+    tail = (1 - level) / 2
+    lower = max((j for j in range(1, n + 1) if cdf[j] <= tail), default=None)
+    upper = min((k for k in range(1, n + 1) if 1 - cdf[k] <= tail), default=None)
+    coverage = (cdf[upper] if upper else 1.0) - (cdf[lower] if lower else 0.0)
+    return (
+        float(x[lower - 1]) if lower else None,
+        float(x[upper - 1]) if upper else None,
+        coverage,
+    )
+
+
+def quantile_words(result: dict, unit: str) -> str:
+    """The 1 % quantile with its interval, in words."""
+    lo, hi, cov = result["q01_interval"]
+    if lo is None and hi is None:
+        bound = "the samples bound it neither way"
+    elif lo is None:
+        bound = f"below {hi:.3f} with {100 * cov:.0f} % confidence, no lower bound from the samples"
+    elif hi is None:
+        bound = f"above {lo:.3f} with {100 * cov:.0f} % confidence, no upper bound from the samples"
+    else:
+        bound = f"{100 * cov:.0f} % interval {lo:.3f}..{hi:.3f} {unit}"
+    return f"1 % quantile {result['q01']:.3f} {unit} ({bound})"
+
+
 def histogram(result: dict, unit: str, out: Path) -> None:
     """The histogram of the flutter speeds with the nominal boundary, the
     mean and the 1 % quantile."""
@@ -207,7 +264,7 @@ def histogram(result: dict, unit: str, out: Path) -> None:
     ax.set_ylabel("samples")
     ax.set_title(
         f"{result['case']}, {result['method']}: {result['samples']} samples, "
-        f"±{100 * result['scatter']:g} % scatter (σ = {result['std']:.2f} {unit})"
+        f"σ = {100 * result['scatter']:g} % scatter (flutter speed σ = {result['std']:.2f} {unit})"
     )
     ax.legend()
     fig.tight_layout()
@@ -216,16 +273,25 @@ def histogram(result: dict, unit: str, out: Path) -> None:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("case", nargs="?", default=str(ROOT / "cases" / "goland.toml"))
-    parser.add_argument("--samples", type=int, default=1000)
-    parser.add_argument("--seed", type=int, default=1)
-    parser.add_argument("--scatter", type=float, default=0.05, help="relative standard deviation")
+    class Formatter(argparse.RawDescriptionHelpFormatter, argparse.ArgumentDefaultsHelpFormatter):
+        """The docstring as written, and every option's default."""
+
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=Formatter)
+    parser.add_argument(
+        "case", nargs="?", default=str(ROOT / "cases" / "goland.toml"), help="the case file"
+    )
+    parser.add_argument("--samples", type=int, default=1000, help="flutter analyses")
+    parser.add_argument("--seed", type=int, default=1, help="of the numpy Generator")
+    parser.add_argument(
+        "--scatter", type=float, default=0.05, help="relative standard deviation of each factor"
+    )
     parser.add_argument("--method", default=None, help="default: the case's analysis.method")
     parser.add_argument("--segments", type=int, default=4, help="segments of a uniform section")
-    parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    parser.add_argument(
+        "--workers", type=int, default=os.cpu_count() or 1, help="local worker processes"
+    )
     parser.add_argument("--scheduler", default=None, help="the address of a Dask scheduler")
-    parser.add_argument("--plot", default="monte-carlo.png")
+    parser.add_argument("--plot", default="monte-carlo.png", help="the histogram")
     parser.add_argument("--json", default=None, help="write the statistics and samples here")
     args = parser.parse_args()
     if args.samples < 2 or args.segments < 1 or args.workers < 1 or args.scatter < 0:
@@ -255,10 +321,10 @@ def main() -> None:
         Path(args.json).write_text(json.dumps(result, indent=1) + "\n")
     print(
         f"{result['case']}, {result['method']}: {result['samples']} samples "
-        f"(seed {result['seed']}, ±{100 * result['scatter']:g} % on EI, GJ, mass and cg "
+        f"(seed {result['seed']}, a {100 * result['scatter']:g} % standard deviation on EI, GJ, mass and cg "
         f"of {result['sections']} sections)\n"
         f"nominal {result['nominal']:.3f} {unit}; mean {result['mean']:.3f}, "
-        f"std {result['std']:.3f}, 1 % quantile {result['q01']:.3f} {unit}"
+        f"std {result['std']:.3f}, {quantile_words(result, unit)}"
         f" (range {result['min']:.3f}..{result['max']:.3f}; {result['no_flutter']} without flutter,"
         f" {result['failed']} failed)\n"
         f"{result['workers']} workers, {result['seconds']:.2f} s, "

@@ -5,18 +5,26 @@
 Damping g and frequency omega of every tracked mode against the sweep
 parameter (airspeed, or rotor speed for a rotor), the flutter boundary
 marked. Defaults: cases/goland.toml, the case's method, goland-vg.png.
+
+Needs matplotlib besides the package: pip install "./python[examples]".
 """
 
 import argparse
 from pathlib import Path
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import aeroflutter
 
-import aeroflutter  # noqa: E402
+try:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError as e:
+    raise SystemExit(
+        f'examples/vg_plot.py needs matplotlib ({e}): pip install "./python[examples]"'
+    ) from e
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -49,7 +57,10 @@ def draw(result: aeroflutter.Flutter, title: str, out: Path) -> None:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    class Formatter(argparse.RawDescriptionHelpFormatter, argparse.ArgumentDefaultsHelpFormatter):
+        """The docstring as written, and every option's default."""
+
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=Formatter)
     parser.add_argument("case", nargs="?", default=str(ROOT / "cases" / "goland.toml"))
     parser.add_argument("--method", default=None)
     parser.add_argument("--out", default="goland-vg.png")

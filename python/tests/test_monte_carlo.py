@@ -79,3 +79,35 @@ def test_without_scatter_every_sample_is_the_uniform_wing(tmp_path):
     uncut = aeroflutter.flutter(aeroflutter.load(CASES / "goland.toml")).boundary.speed_m_s
     assert flat["nominal"] == pytest.approx(uncut, rel=1e-9)
     assert flat["speeds"] == [flat["nominal"]] * 4
+
+
+def load_example():
+    spec = importlib.util.spec_from_file_location("monte_carlo", SCRIPT)
+    mc = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mc)
+    return mc
+
+
+def test_the_quantile_interval_is_the_binomial_one():
+    """Issue 26: the 1 % quantile of 20 samples has no lower bound; its upper
+    one is the second smallest sample, with coverage P(B <= 1) for
+    B ~ Binomial(20, 0.01) = 0.99^20 + 20 * 0.01 * 0.99^19; and over
+    repeated draws from a uniform distribution the interval of 1000 samples
+    holds the true quantile 0.01 as often as its stated coverage (within 4
+    standard errors of 4000 trials)."""
+    import numpy as np
+
+    mc = load_example()
+    x = np.arange(20.0, 0.0, -1.0)
+    lo, hi, cov = mc.quantile_interval(x, 0.01)
+    assert lo is None and hi == 2.0
+    assert cov == pytest.approx(0.99**20 + 20 * 0.01 * 0.99**19, rel=1e-12)
+    rng = np.random.default_rng(7)
+    trials, held = 4000, 0
+    _, _, cov = mc.quantile_interval(rng.uniform(size=1000), 0.01)
+    assert cov >= 0.95
+    for _ in range(trials):
+        lo, hi, _ = mc.quantile_interval(rng.uniform(size=1000), 0.01)
+        held += lo <= 0.01 < hi
+    se = math.sqrt(cov * (1 - cov) / trials)
+    assert abs(held / trials - cov) < 4 * se, (held / trials, cov)

@@ -74,7 +74,7 @@ pub fn rad_s_to_rpm(w: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::section::{Section, Segment};
+    use crate::section::{Layout, Section, Segment};
 
     fn span(root: f64, tip: f64) -> Span {
         let section = Section {
@@ -94,6 +94,7 @@ mod tests {
                 to: tip,
                 section,
             }],
+            layout: Layout::Uniform,
         }
     }
 

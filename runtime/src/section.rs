@@ -40,6 +40,29 @@ pub struct Segment {
     pub section: Section,
 }
 
+/// How the case gave its sections: the reports name a segment as the case
+/// file does ("segment 3" of `[[structure.segment]]`, "station 3" of
+/// `[[structure.station]]`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Layout {
+    /// One `[structure.section]`.
+    Uniform,
+    /// `[[structure.segment]]` tables.
+    Segments,
+    /// `[[structure.station]]` tables, each a segment between midpoints.
+    Stations,
+}
+
+impl Layout {
+    /// The case file's word for one entry.
+    pub fn entry(self) -> &'static str {
+        match self {
+            Layout::Stations => "station",
+            Layout::Uniform | Layout::Segments => "segment",
+        }
+    }
+}
+
 /// The spanwise property table of a wing or blade: contiguous segments from
 /// the root to the tip.
 #[derive(Clone, Debug, PartialEq)]
@@ -49,6 +72,7 @@ pub struct Span {
     /// r at the tip (R), m.
     pub tip: f64,
     pub segments: Vec<Segment>,
+    pub layout: Layout,
 }
 
 impl Span {

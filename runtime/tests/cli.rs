@@ -334,3 +334,48 @@ fn unknown_method_and_state_counts_list_the_valid_ones() {
     );
     assert!(e.contains("1, 3, 6, 10, 15, 21, 28"), "{e}");
 }
+
+/// Issue 26: the normalised sensitivity of a negative θ (Goland's
+/// elastic_axis a = −0.34) has the sign of dU_F/dθ, the table says the
+/// direction in words, a station case names stations, and no zero prints
+/// with a sign.
+#[test]
+fn sensitivity_reads_one_way() {
+    let o = run(&["sensitivity", s(&case("goland.toml")), "--json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let doc: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let rows = doc["sensitivities"].as_array().unwrap();
+    let a = rows
+        .iter()
+        .find(|r| r["property"] == "elastic_axis")
+        .unwrap();
+    assert!(a["value"].as_f64().unwrap() < 0.0);
+    for r in rows {
+        let (n, d) = (
+            r["normalised"].as_f64().unwrap(),
+            r["d_speed"].as_f64().unwrap(),
+        );
+        assert!(n * d >= 0.0, "{r}: normalised {n} against dU/dθ {d}");
+    }
+    let table = stdout(&run(&["sensitivity", s(&case("goland.toml"))]));
+    let line = table.lines().find(|l| l.contains("elastic_axis")).unwrap();
+    assert!(line.contains("lowers U_F"), "{line}");
+    let zero = stdout(&run(&[
+        "sensitivity",
+        s(&case("goland.toml")),
+        "--set",
+        "structure.section.elastic_axis=0",
+    ]));
+    assert!(!zero.contains("-0.0000"), "{zero}");
+    let couch = stdout(&run(&["sensitivity", s(&case("couch.toml")), "--json"]));
+    let doc: serde_json::Value = serde_json::from_str(&couch).unwrap();
+    let names: Vec<&str> = doc["sensitivities"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|r| !r["segment"].is_null())
+        .map(|r| r["parameter"].as_str().unwrap())
+        .collect();
+    assert!(!names.is_empty());
+    assert!(names.iter().all(|n| n.starts_with("station ")), "{names:?}");
+}

@@ -567,7 +567,8 @@ fn goland_divergence_matches_closed_form_and_central_differences() {
                 Parameter::Section { property, .. } => match property {
                     Property::Gj => 0.5,
                     Property::Chord => -1.0,
-                    Property::ElasticAxis => -0.5 * a / (a + 0.5),
+                    // |a|/U_D·dU_D/da with dU_D/da = −½ U_D/(a + ½).
+                    Property::ElasticAxis => -0.5 * a.abs() / (a + 0.5),
                     _ => 0.0,
                 },
                 other => panic!("{} is not a key of this wing", other.name()),
@@ -575,7 +576,7 @@ fn goland_divergence_matches_closed_form_and_central_differences() {
             let got = e.divergence.expect("a divergence slope").normalised;
             assert!(
                 (got - expected).abs() < 1e-9,
-                "{method} {}: θ/U_D·dU_D/dθ {got}, closed form {expected}",
+                "{method} {}: |θ|/U_D·dU_D/dθ {got}, closed form {expected}",
                 e.parameter.name()
             );
         }

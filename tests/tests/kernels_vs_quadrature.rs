@@ -8,7 +8,7 @@
 //! recurrences of Pₙ, Pₙ′ and Pₙ″.
 
 use aeroflutter::basis::{Basis, Integrator};
-use aeroflutter::section::{Section, Segment, Span};
+use aeroflutter::section::{Layout, Section, Segment, Span};
 use aeroflutter::structure::Structure;
 use aeroflutter_validation::{max_abs, reference_structure};
 use kernels::Family;
@@ -64,6 +64,7 @@ fn arb_span() -> impl Strategy<Value = Span> {
                 root,
                 tip,
                 segments,
+                layout: Layout::Segments,
             }
         })
 }

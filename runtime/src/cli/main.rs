@@ -418,7 +418,7 @@ fn run(cli: &Cli) -> Result<(), Error> {
             }
             let mut files = Vec::new();
             if let Some(path) = csv {
-                files.push((path, report::sensitivity::csv(&s)));
+                files.push((path, report::sensitivity::csv(&case, &s)));
             }
             if let Some(path) = plot_path {
                 files.push((path, report::sensitivity::span_svg(&case, &s, 900)));

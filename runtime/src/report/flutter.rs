@@ -246,6 +246,7 @@ pub fn vg_plot(case: &Case, a: &FlutterAnalysis) -> plot::VgPlot {
             .iter()
             .map(|p| mark(p.speed, 0.0, "divergence"))
             .collect(),
+        all_frequencies: false,
     }
 }
 

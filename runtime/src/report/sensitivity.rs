@@ -51,6 +51,27 @@ fn checked(
     format!("{:>14.6e} ({rel:.1e})", display_speed(variable, fd))
 }
 
+/// `v` with `decimals` decimals, without the sign of a value that rounds
+/// to zero ("0.00000", not "-0.00000").
+fn fixed(v: f64, decimals: usize) -> String {
+    let s = format!("{v:.decimals$}");
+    match s.strip_prefix('-') {
+        Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
+        _ => s,
+    }
+}
+
+/// Which way a slope moves the boundary as θ increases, in words.
+fn direction(slope: f64, normalised: f64) -> &'static str {
+    if fixed(normalised, 5) == "0.00000" && slope == 0.0 {
+        "no change"
+    } else if slope > 0.0 {
+        "raises U_F"
+    } else {
+        "lowers U_F"
+    }
+}
+
 /// How many rows the terminal table shows (the JSON and CSV have all).
 pub const TABLE_ROWS: usize = 20;
 
@@ -84,17 +105,18 @@ pub fn table(case: &Case, s: &SensitivityAnalysis, checks: &[Check]) -> String {
     let divergence = s.divergence.is_some();
     let _ = writeln!(
         out,
-        "{:>4}  {:<26} {:>12} {:>12} {:>14} {:>14}{}{}{}{}",
+        "{:>4}  {:<26} {:>12} {:>12} {:<10} {:>14} {:>14}{}{}{}{}",
         "rank",
         "parameter",
         "value (SI)",
-        "θ/U·dU/dθ",
+        "|θ|/U·dU/dθ",
+        "more θ",
         format!("dU/dθ ({unit})"),
         "dω/dθ (rad/s)",
         if divergence {
             format!(
                 " {:>14} {:>14}",
-                "θ/U_D·dU_D/dθ",
+                "|θ|/U_D·dU_D/dθ",
                 format!("dU_D/dθ ({unit})")
             )
         } else {
@@ -118,7 +140,8 @@ pub fn table(case: &Case, s: &SensitivityAnalysis, checks: &[Check]) -> String {
     );
     for (i, e) in s.flutter.iter().take(TABLE_ROWS).enumerate() {
         let slope = match e.speed {
-            Slope::Smooth(d) => format!("{:>14.6e}", display_speed(s.variable, d)),
+            // + 0.0: a slope of −0 prints as 0.
+            Slope::Smooth(d) => format!("{:>14.6e}", display_speed(s.variable, d) + 0.0),
             Slope::OneSided { increase, decrease } => format!(
                 "+{:.4e}/-{:.4e} (one-sided)",
                 display_speed(s.variable, increase),
@@ -149,9 +172,9 @@ pub fn table(case: &Case, s: &SensitivityAnalysis, checks: &[Check]) -> String {
             .divergence
             .map(|d| {
                 format!(
-                    " {:>14.5} {:>14.6e}",
-                    d.normalised,
-                    display_speed(s.variable, d.derivative)
+                    " {:>14} {:>14.6e}",
+                    fixed(d.normalised, 5),
+                    display_speed(s.variable, d.derivative) + 0.0
                 )
             })
             .unwrap_or_default();
@@ -176,11 +199,12 @@ pub fn table(case: &Case, s: &SensitivityAnalysis, checks: &[Check]) -> String {
             });
         let _ = writeln!(
             out,
-            "{:>4}  {:<26} {:>12.5e} {:>12.5} {slope} {:>14.5e}{diverge}{hump}{check}",
+            "{:>4}  {:<26} {:>12.5e} {:>12} {:<10} {slope} {:>14.5e}{diverge}{hump}{check}",
             i + 1,
-            e.parameter.name(),
+            e.parameter.name_in(case.span.layout),
             e.value,
-            e.normalised,
+            fixed(e.normalised, 5),
+            direction(e.speed.central(), e.normalised),
             e.frequency
         );
     }
@@ -193,19 +217,19 @@ pub fn table(case: &Case, s: &SensitivityAnalysis, checks: &[Check]) -> String {
     }
     let _ = writeln!(
         out,
-        "θ/U·dU/dθ: the relative change of the flutter {} per relative change of θ (0.1 = 1 % more θ raises it by 0.1 %){}.",
+        "|θ|/U·dU/dθ: the relative change of the flutter {} when θ increases by a fraction of |θ| (0.1: θ up by 1 % of |θ| raises it by 0.1 %; for a negative θ too, up is towards +∞: aft for elastic_axis and cg_offset); `more θ` says it in words{}.",
         match s.variable {
             SweepVariable::Airspeed => "airspeed",
             SweepVariable::RotorSpeed => "rotor speed",
             SweepVariable::ForwardSpeed => "forward speed",
         },
-        if divergence { "; θ/U_D·dU_D/dθ: the same of the divergence point" } else { "" }
+        if divergence { "; |θ|/U_D·dU_D/dθ: the same of the divergence point" } else { "" }
     );
     out
 }
 
 /// The CSV of every sensitivity (SI; dU/dθ in the sweep variable's SI unit).
-pub fn csv(s: &SensitivityAnalysis) -> String {
+pub fn csv(case: &Case, s: &SensitivityAnalysis) -> String {
     let mut out = String::from(
         "parameter,segment,property,value,normalised,d_speed_d_theta,d_speed_d_theta_increase,d_speed_d_theta_decrease,d_frequency_d_theta,divergence_normalised,d_divergence_speed_d_theta,hump_closure\n",
     );
@@ -228,7 +252,7 @@ pub fn csv(s: &SensitivityAnalysis) -> String {
         let _ = writeln!(
             out,
             "{},{segment},{property},{:e},{:e},{:e},{inc:e},{dec:e},{:e},{dn},{dd},{hump}",
-            e.parameter.name(),
+            e.parameter.name_in(case.span.layout),
             e.value,
             e.normalised,
             e.speed.central(),
@@ -262,7 +286,7 @@ pub struct SensitivityEntry {
     pub segment: Option<usize>,
     pub property: &'static str,
     pub value: f64,
-    /// θ/U_F · dU_F/dθ.
+    /// |θ|/U_F · dU_F/dθ.
     pub normalised: f64,
     /// dU_F/dθ (the mean of the two one-sided ones where `one_sided`).
     pub d_speed: f64,
@@ -274,7 +298,7 @@ pub struct SensitivityEntry {
     /// A central difference of two full analyses, where one was asked for
     /// and both analyses gave a point.
     pub central_difference: Option<f64>,
-    /// θ/U_D · dU_D/dθ of the divergence point, where the sweep has one.
+    /// |θ|/U_D · dU_D/dθ of the divergence point, where the sweep has one.
     pub divergence_normalised: Option<f64>,
     /// dU_D/dθ (SI, as `d_speed`).
     pub d_divergence_speed: Option<f64>,
@@ -307,7 +331,7 @@ impl<'a> SensitivityDocument<'a> {
                     Slope::OneSided { increase, decrease } => (true, increase, decrease),
                 };
                 SensitivityEntry {
-                    parameter: e.parameter.name(),
+                    parameter: e.parameter.name_in(case.span.layout),
                     segment,
                     property,
                     value: e.value,
@@ -342,7 +366,7 @@ impl<'a> SensitivityDocument<'a> {
                 .iter()
                 .map(|n| FrequencyEntry {
                     mode: n.mode,
-                    parameter: n.parameter.name(),
+                    parameter: n.parameter.name_in(case.span.layout),
                     d_frequency_rad_s: n.derivative,
                     normalised: n.normalised,
                 })
@@ -368,51 +392,63 @@ pub fn span_svg(case: &Case, s: &SensitivityAnalysis, width: u32) -> String {
     let _ = writeln!(svg, r#"<rect width="100%" height="100%" fill="white"/>"#);
     let _ = writeln!(
         svg,
-        r#"<text x="{}" y="24" font-size="16" text-anchor="middle">{} — {}: θ/U·dU/dθ along the span</text>"#,
+        r#"<text x="{}" y="24" font-size="16" text-anchor="middle">{} — {}: |θ|/U·dU/dθ along the span</text>"#,
         w / 2.0,
         escape(&case.title),
         s.method.name()
     );
-    for (row, property) in Property::ALL.iter().enumerate() {
-        // Where θ = 0 on every segment, θ/U·dU/dθ is 0: show (1/U)·dU/dθ instead.
-        let zero = (0..span.segments.len()).all(|segment| {
-            Parameter::Section {
-                segment,
-                property: *property,
-            }
-            .value(case)
-                == 0.0
-        });
-        let values: Vec<(f64, f64, f64)> = span
-            .segments
-            .iter()
-            .enumerate()
-            .map(|(segment, g)| {
-                let v = s
-                    .flutter
-                    .iter()
-                    .find(|e| {
-                        e.parameter
-                            == Parameter::Section {
-                                segment,
-                                property: *property,
+    // Where θ = 0 on every segment, |θ|/U·dU/dθ is 0: show (1/U)·dU/dθ instead.
+    let rows: Vec<(Property, bool, Vec<(f64, f64, f64)>)> = Property::ALL
+        .iter()
+        .map(|property| {
+            let zero = (0..span.segments.len()).all(|segment| {
+                Parameter::Section {
+                    segment,
+                    property: *property,
+                }
+                .value(case)
+                    == 0.0
+            });
+            let values = span
+                .segments
+                .iter()
+                .enumerate()
+                .map(|(segment, g)| {
+                    let v = s
+                        .flutter
+                        .iter()
+                        .find(|e| {
+                            e.parameter
+                                == Parameter::Section {
+                                    segment,
+                                    property: *property,
+                                }
+                        })
+                        .map_or(0.0, |e| {
+                            if zero {
+                                e.speed.central() / s.speed
+                            } else {
+                                e.normalised
                             }
-                    })
-                    .map_or(0.0, |e| {
-                        if zero {
-                            e.speed.central() / s.speed
-                        } else {
-                            e.normalised
-                        }
-                    });
-                (g.from, g.to, v)
-            })
-            .collect();
-        let big = values
-            .iter()
-            .map(|v| v.2.abs())
+                        });
+                    (g.from, g.to, v)
+                })
+                .collect();
+            (*property, zero, values)
+        })
+        .collect();
+    // One scale for every panel of |θ|/U·dU/dθ, so that their bars compare;
+    // the panels of (1/U)·dU/dθ (another quantity) share their own.
+    let scale = |zero: bool| {
+        rows.iter()
+            .filter(|r| r.1 == zero)
+            .flat_map(|r| r.2.iter().map(|v| v.2.abs()))
             .filter(|v| v.is_finite())
-            .fold(0.0, f64::max);
+            .fold(0.0, f64::max)
+    };
+    let (big_normalised, big_zero) = (scale(false), scale(true));
+    for (row, (property, zero, values)) in rows.into_iter().enumerate() {
+        let big = if zero { big_zero } else { big_normalised };
         let y0 = top + panel * row as f64;
         let mid = y0 + panel / 2.0 - 5.0;
         let half = panel / 2.0 - 15.0;
@@ -473,10 +509,11 @@ pub fn span_svg(case: &Case, s: &SensitivityAnalysis, width: u32) -> String {
     }
     let _ = writeln!(
         svg,
-        r#"<text x="{}" y="{}" font-size="12" text-anchor="middle">r (m), {} segments; bars up raise the flutter speed, down lower it; each panel scaled to its largest bar</text>"#,
+        r#"<text x="{}" y="{}" font-size="12" text-anchor="middle">r (m), {} {}s; bars up raise the flutter speed, down lower it; one scale for every panel (±{big_normalised:.3} at the frame)</text>"#,
         w / 2.0,
         height - 12.0,
-        span.segments.len()
+        span.segments.len(),
+        span.layout.entry()
     );
     svg.push_str("</svg>\n");
     svg
@@ -487,4 +524,25 @@ fn escape(s: &str) -> String {
         .replace('<', "&lt;")
         .replace('>', "&gt;")
         .replace('"', "&quot;")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn zeros_print_without_a_sign() {
+        assert_eq!(fixed(-0.0, 5), "0.00000");
+        assert_eq!(fixed(-4e-7, 5), "0.00000");
+        assert_eq!(fixed(-0.33306, 5), "-0.33306");
+        assert_eq!(fixed(0.1, 2), "0.10");
+    }
+
+    #[test]
+    fn the_direction_is_that_of_the_slope() {
+        assert_eq!(direction(-143.8, -0.33), "lowers U_F");
+        assert_eq!(direction(1.1e-4, 0.74), "raises U_F");
+        assert_eq!(direction(-68.3, 0.0), "lowers U_F");
+        assert_eq!(direction(0.0, 0.0), "no change");
+    }
 }

@@ -78,8 +78,9 @@ pub struct Sensitivity {
     pub speed: Slope,
     /// dω_F/dθ, rad/s per unit θ (of the branch that is the boundary at θ).
     pub frequency: f64,
-    /// θ/U_F · dU_F/dθ: the relative change of the flutter speed per
-    /// relative change of θ (0 where θ = 0; see `speed` then).
+    /// |θ|/U_F · dU_F/dθ: the relative change of the flutter speed per
+    /// increase of θ by a fraction of |θ|, so that its sign is that of
+    /// dU_F/dθ for a negative θ too (0 where θ = 0; see `speed` then).
     pub normalised: f64,
     /// The slope of the divergence point, where the sweep has one.
     pub divergence: Option<DivergenceSlope>,
@@ -94,7 +95,7 @@ pub struct Sensitivity {
 pub struct DivergenceSlope {
     /// dU_D/dθ, in the unit of `Sensitivity::speed`.
     pub derivative: f64,
-    /// θ/U_D · dU_D/dθ.
+    /// |θ|/U_D · dU_D/dθ (as `Sensitivity::normalised`).
     pub normalised: f64,
 }
 
@@ -106,7 +107,7 @@ pub struct FrequencySensitivity {
     pub parameter: Parameter,
     /// dω/dθ, rad/s per unit θ.
     pub derivative: f64,
-    /// θ/ω · dω/dθ.
+    /// |θ|/ω · dω/dθ (as `Sensitivity::normalised`).
     pub normalised: f64,
 }
 
@@ -216,10 +217,10 @@ pub fn analyse(case: &Case) -> Result<SensitivityAnalysis, Error> {
                 value,
                 speed,
                 frequency: dw,
-                normalised: value / point.speed * speed.central(),
+                normalised: value.abs() / point.speed * speed.central(),
                 divergence: divergence.as_ref().map(|d| DivergenceSlope {
                     derivative: d.slopes[i].0,
-                    normalised: value / d.speed * d.slopes[i].0,
+                    normalised: value.abs() / d.speed * d.slopes[i].0,
                 }),
                 hump_closure: hump
                     .as_ref()
@@ -653,7 +654,7 @@ fn natural_frequencies(
                 mode: mode.index,
                 parameter,
                 derivative,
-                normalised: value / w * derivative,
+                normalised: value.abs() / w * derivative,
             });
         }
     }

@@ -2,6 +2,7 @@
 //! property of one segment, or a scalar key of the case.
 
 use crate::case::{Case, Kind, Method, SweepVariable};
+use crate::section::Layout;
 use crate::structure::StructuralProperty;
 
 /// A section property of a segment.
@@ -69,11 +70,17 @@ pub enum Parameter {
 }
 
 impl Parameter {
-    /// The parameter in words, as the case names it (segments 1-based).
+    /// The parameter in words (segments 1-based).
     pub fn name(&self) -> String {
+        self.name_in(Layout::Segments)
+    }
+
+    /// The parameter in words, as a case of `layout` names it: "station 3
+    /// gj" where the case gives stations, "segment 3 gj" otherwise.
+    pub fn name_in(&self, layout: Layout) -> String {
         match self {
             Parameter::Section { segment, property } => {
-                format!("segment {} {}", segment + 1, property.key())
+                format!("{} {} {}", layout.entry(), segment + 1, property.key())
             }
             _ => self.key().into(),
         }

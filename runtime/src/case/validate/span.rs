@@ -5,7 +5,7 @@
 use super::super::raw::{RawSection, RawStructure};
 use super::super::{bad, Invalid};
 use super::{finite, positive};
-use crate::section::{Section, Segment, Span};
+use crate::section::{Layout, Section, Segment, Span};
 
 pub(super) fn validate_span(s: &RawStructure, root: f64, tip: f64) -> Result<Span, Invalid> {
     let given = [
@@ -143,10 +143,18 @@ pub(super) fn validate_span(s: &RawStructure, root: f64, tip: f64) -> Result<Spa
         }
         out
     };
+    let layout = if s.station.is_some() {
+        Layout::Stations
+    } else if s.segment.is_some() {
+        Layout::Segments
+    } else {
+        Layout::Uniform
+    };
     Ok(Span {
         root,
         tip,
         segments,
+        layout,
     })
 }
 

@@ -11,6 +11,19 @@ use super::style::{text_w, Font, AXIS, GRID};
 pub(super) struct Ticks {
     pub(super) values: Vec<f64>,
     pub(super) labels: Vec<String>,
+    /// Where the range is tiny against its values, the labels are the
+    /// difference from this value (the axis title says so).
+    pub(super) offset: Option<String>,
+}
+
+impl Ticks {
+    /// An axis title with the offset of its labels, if they have one.
+    pub(super) fn title(&self, desc: &str) -> String {
+        match &self.offset {
+            Some(o) => format!("{} − {o}", desc.trim()),
+            None => desc.trim().to_string(),
+        }
+    }
 }
 
 fn nice_step(span: f64, max_n: usize) -> f64 {
@@ -23,8 +36,19 @@ fn nice_step(span: f64, max_n: usize) -> f64 {
         .unwrap_or(10.0 * mag)
 }
 
+/// Decimals that show a step of `step`.
+fn decimals_of(step: f64) -> usize {
+    (-(step.log10() + 1e-9).floor()).clamp(0.0, 12.0) as usize
+}
+
+/// Tick steps below this fraction of the values' size are labelled from an
+/// offset: 124.1232, 124.1234, … would all read "124.12" otherwise, or
+/// show digits that hide how small the range is.
+const OFFSET_BELOW: f64 = 1e-4;
+
 /// Round tick values and labels; computed before the frame exists, since the layout
-/// measures the labels.
+/// measures the labels. Labels are distinct: a range tiny against its values
+/// (a flutter speed that moves by 3 ppm) is labelled from an offset.
 pub(super) fn ticks(range: (f64, f64), max_n: usize) -> Ticks {
     let (lo, hi) = range;
     let step = nice_step(hi - lo, max_n.max(2));
@@ -40,18 +64,51 @@ pub(super) fn ticks(range: (f64, f64), max_n: usize) -> Ticks {
         }
     }
     let big = values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    let labels = values
-        .iter()
-        .map(|&v| {
-            if big >= 1e6 || (step < 1e-4 && big > 0.0) {
-                minus(&format!("{v:.2e}"))
-            } else {
-                let decimals = (-(step.log10() + 1e-9).floor()).clamp(0.0, 6.0) as usize;
-                minus(&format!("{v:.decimals$}"))
-            }
-        })
-        .collect();
-    Ticks { values, labels }
+    if big > 0.0 && step < OFFSET_BELOW * big {
+        let base = values[0];
+        let d = decimals_of(step);
+        let labels = values
+            .iter()
+            .map(|&v| {
+                let r = v - base;
+                if r.abs() < 0.5 * step {
+                    "0".to_string()
+                } else {
+                    minus(&format!("{r:+.d$}"))
+                }
+            })
+            .collect();
+        let offset = Some(minus(&format!("{base:.d$}")));
+        return Ticks {
+            values,
+            labels,
+            offset,
+        };
+    }
+    let labels = if big >= 1e6 || (big > 0.0 && big < 1e-3) {
+        // Scientific, with the fewest digits that keep the labels distinct.
+        (2..=8)
+            .map(|p| {
+                values
+                    .iter()
+                    .map(|&v| minus(&format!("{v:.p$e}")))
+                    .collect::<Vec<_>>()
+            })
+            .find(|l| distinct(l))
+            .unwrap_or_default()
+    } else {
+        let d = decimals_of(step);
+        values.iter().map(|&v| minus(&format!("{v:.d$}"))).collect()
+    };
+    Ticks {
+        values,
+        labels,
+        offset: None,
+    }
+}
+
+fn distinct(labels: &[String]) -> bool {
+    labels.windows(2).all(|w| w[0] != w[1])
 }
 
 /// Typographic minus sign.
@@ -149,6 +206,24 @@ pub(super) fn x_ticks_for(c: &Canvas, range: (f64, f64), w: f64) -> Ticks {
     }
 }
 
+/// The x ticks of [`x_ticks_for`] with the range widened to the ticks just
+/// outside it, so that both ends of the axis carry a label; the new range.
+pub(super) fn x_ticks_to_ends(c: &Canvas, range: (f64, f64), w: f64) -> ((f64, f64), Ticks) {
+    to_ends(range, x_ticks_for(c, range, w))
+}
+
+/// `range` widened to the multiples of the step of `t` just outside it, and its ticks.
+fn to_ends(range: (f64, f64), t: Ticks) -> ((f64, f64), Ticks) {
+    let [a, b, ..] = t.values[..] else {
+        return (range, t);
+    };
+    let step = b - a;
+    let lo = (range.0 / step + 1e-9).floor() * step;
+    let hi = (range.1 / step - 1e-9).ceil() * step;
+    let n = ((hi - lo) / step).round() as usize;
+    ((lo, hi), ticks((lo, hi), n))
+}
+
 pub(super) fn draw_title(c: &Canvas, title: &str, lay: &VLayout) -> Res {
     c.text(
         title.trim(),
@@ -208,7 +283,7 @@ pub(super) fn draw_axes(c: &Canvas, p: &Panel, x_desc: Option<&str>, y_desc: &st
     if let Some(x_desc) = x_desc {
         let y = r.y1 + tick + st.px(4.0) + st.tick().line_h() + st.px(8.0);
         c.text(
-            x_desc.trim(),
+            &p.xt.title(x_desc),
             (0.5 * (r.x0 + r.x1), y),
             st.axis(),
             HPos::Center,
@@ -216,7 +291,7 @@ pub(super) fn draw_axes(c: &Canvas, p: &Panel, x_desc: Option<&str>, y_desc: &st
         )?;
     }
     c.text_t(
-        y_desc.trim(),
+        &p.yt.title(y_desc),
         (st.px(12.0), 0.5 * (r.y0 + r.y1)),
         st.axis(),
         Pos::new(HPos::Center, VPos::Top),
@@ -282,5 +357,45 @@ mod tests {
             t.labels
         );
         assert!(t.labels.contains(&"0.0".to_string()));
+    }
+
+    /// Issue 26: Goland's 50..250 m/s had ticks 60..240 and no label at
+    /// either end; the axis now runs from tick to tick.
+    #[test]
+    fn the_axis_ends_carry_ticks() {
+        let ((lo, hi), t) = to_ends((50.0, 250.0), ticks((50.0, 250.0), 12));
+        assert!(lo <= 50.0 && hi >= 250.0 && hi - lo < 250.0, "{lo}..{hi}");
+        assert_eq!(t.values.first(), Some(&lo));
+        assert_eq!(t.values.last(), Some(&hi));
+        let ((lo, hi), t) = to_ends((0.0, 1.0), ticks((0.0, 1.0), 5));
+        assert_eq!((lo, hi), (0.0, 1.0));
+        assert_eq!(t.labels.last().map(String::as_str), Some("1.0"));
+    }
+
+    /// Issue 26: a sweep of torsion terms moves U_F by 4e-4 m/s at 124 m/s;
+    /// every label read "1.24e2". The labels are distinct and relative to
+    /// an offset that the title shows.
+    #[test]
+    fn a_tiny_range_is_labelled_from_an_offset() {
+        let t = ticks((124.12318, 124.12362), 6);
+        assert!(t.values.len() >= 3, "{:?}", t.values);
+        assert!(distinct(&t.labels), "{:?}", t.labels);
+        assert_eq!(t.labels[0], "0");
+        assert!(t.labels[1].starts_with('+'), "{:?}", t.labels);
+        let offset = t.offset.clone().expect("an offset");
+        assert!(offset.starts_with("124.123"), "{offset}");
+        assert_eq!(t.title(" U_F (m/s) "), format!("U_F (m/s) − {offset}"));
+        // The labels plus the offset are the tick values.
+        for (v, l) in t.values.iter().zip(&t.labels) {
+            let rel: f64 = l.replace('\u{2212}', "-").replace('+', "").parse().unwrap();
+            let base: f64 = offset.parse().unwrap();
+            assert!((base + rel - v).abs() < 1e-9, "{l} + {offset} against {v}");
+        }
+        // Ordinary ranges keep plain labels, huge and tiny values distinct ones.
+        assert!(ticks((0.0, 250.0), 6).offset.is_none());
+        for range in [(1.0e7, 1.0001e7), (1.0e-5, 1.0004e-5), (3.0e-7, 9.0e-7)] {
+            let t = ticks(range, 6);
+            assert!(distinct(&t.labels), "{range:?}: {:?}", t.labels);
+        }
     }
 }

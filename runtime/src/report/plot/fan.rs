@@ -129,12 +129,8 @@ fn draw_fan(c: &Canvas, plot: &FanPlot) -> Res {
     draw_grid(c, &panel)?;
     let mut placed: Vec<Rect> = Vec::new();
     for (n, l) in rev_lines(&f) {
-        let (mut a, b) = (f.px(l[0]), f.px(l[1]));
-        if l[0] == (0.0, 0.0) {
-            let len = (b.0 - a.0).hypot(b.1 - a.1);
-            let skip = st.px(18.0).min(len / 3.0) / len.max(1e-9);
-            a = (a.0 + (b.0 - a.0) * skip, a.1 + (b.1 - a.1) * skip);
-        }
+        // From the origin (ω = nΩ passes through it), where the window holds it.
+        let (a, b) = (f.px(l[0]), f.px(l[1]));
         c.dashed(a, b, GUIDE, st.stroke(1.0), 5.0)?;
         let label = format!("{n}P");
         let (tw, th) = (text_w(&label, rev_font), rev_font.line_h());
@@ -231,6 +227,32 @@ mod tests {
             assert_eq!(polylines(&svg, colour(i)), 1, "{name}");
         }
         assert!(polylines(&svg, GUIDE) > 8, "dashed per-rev lines");
+    }
+
+    /// Issue 26: the per-rev lines ω = nΩ began some pixels out, at about
+    /// 7 rpm; they start at the origin, all at one point.
+    #[test]
+    fn per_rev_lines_start_at_the_origin() {
+        let plot = fan_example();
+        let svg = fan_svg(&plot, 900, 600).unwrap();
+        let key = format!("stroke=\"{}\"", hex(GUIDE));
+        let mut starts: Vec<String> = svg
+            .split("<polyline")
+            .skip(1)
+            .filter_map(|p| p.split("/>").next())
+            .filter(|e| e.contains(&key))
+            .filter_map(|e| {
+                let pts = e.split("points=\"").nth(1)?;
+                pts.split_whitespace().next().map(str::to_string)
+            })
+            .collect();
+        starts.sort();
+        let most = starts
+            .chunk_by(|a, b| a == b)
+            .map(<[String]>::len)
+            .max()
+            .unwrap_or(0);
+        assert!(most >= 4, "per-rev lines from one point: {most}");
     }
 
     #[test]

@@ -113,6 +113,7 @@ fn draw_shapes(c: &Canvas, plot: &ShapePlot) -> Res {
         xt: Ticks {
             values: xt.values.clone(),
             labels: Vec::new(),
+            offset: None,
         },
         yt: bt,
     };

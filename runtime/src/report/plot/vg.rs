@@ -3,8 +3,8 @@
 use plotters::style::text_anchor::{HPos, VPos};
 
 use super::axes::{
-    draw_axes, draw_grid, draw_title, left_edge, no_data, short_num, ticks, v_layout, x_ticks_for,
-    y_ticks_for, Frame, Panel, Ticks,
+    draw_axes, draw_grid, draw_title, left_edge, no_data, short_num, ticks, v_layout,
+    x_ticks_to_ends, y_ticks_for, Frame, Panel, Ticks,
 };
 use super::canvas::{draw_series, render, Canvas};
 use super::error::{check_len, PlotError, Res};
@@ -59,6 +59,60 @@ pub struct VgPlot {
     pub flutter: Vec<Mark>,
     /// Divergence points (dark triangles).
     pub divergence: Vec<Mark>,
+    /// Show every mode's frequency; by default the frequency axis shows the
+    /// modes near the flutter frequency (see [`vg_svg`]).
+    pub all_frequencies: bool,
+}
+
+/// The modes whose frequency at a flutter point lies within this factor of
+/// the flutter frequency (either way) set the frequency axis by default.
+const NEAR_FLUTTER: f64 = 2.0;
+
+/// Frequency extent of a V-g plot and how many modes it leaves out.
+///
+/// Rule: without flutter points, or with `all`, every mode's frequencies.
+/// Otherwise the modes whose frequency at the sample nearest a flutter point
+/// lies within a factor [`NEAR_FLUTTER`] of the flutter frequency (the
+/// coalescing pair of bending–torsion flutter), over the whole sweep, and
+/// the flutter points; the other modes are cut at the frame.
+fn frequency_extent(
+    modes: &[ModeCurve],
+    flutter: &[Mark],
+    all: bool,
+) -> (Option<(f64, f64)>, usize) {
+    let curve = |m: &ModeCurve| {
+        extent(
+            m.x.iter()
+                .zip(&m.frequency)
+                .filter(|(x, _)| ok(**x))
+                .map(|(_, w)| *w),
+        )
+    };
+    let near = |m: &ModeCurve, f: &Mark| {
+        let at =
+            m.x.iter()
+                .zip(&m.frequency)
+                .filter(|(x, w)| ok(**x) && ok(**w))
+                .min_by(|a, b| (a.0 - f.x).abs().total_cmp(&(b.0 - f.x).abs()));
+        at.is_some_and(|(_, w)| {
+            *w >= f.frequency / NEAR_FLUTTER && *w <= f.frequency * NEAR_FLUTTER
+        })
+    };
+    let shown: Vec<&ModeCurve> = if all || flutter.is_empty() {
+        modes.iter().collect()
+    } else {
+        modes
+            .iter()
+            .filter(|m| flutter.iter().any(|f| near(m, f)))
+            .collect()
+    };
+    let ext = shown.iter().fold(None, |acc, m| merge(acc, curve(m)));
+    let ext = merge(ext, extent(flutter.iter().map(|m| m.frequency)));
+    let cut = modes
+        .iter()
+        .filter(|m| !shown.iter().any(|s| std::ptr::eq(*s, *m)) && curve(m).is_some())
+        .count();
+    (ext, cut)
 }
 
 /// Damping axis window for a V-g plot.
@@ -91,8 +145,10 @@ fn damping_window(modes: &[ModeCurve]) -> ((f64, f64), bool) {
 ///
 /// The damping axis spans the plottable damping data limited to [−1, 0.5] and always
 /// shows g = 0 (see [`DAMPING_MIN`]); values beyond are clipped at the frame and
-/// a note above the panel says the axis is limited. The frequency axis starts at 0
-/// when that costs at most half of it. Flutter points are red circles at g = 0 and at
+/// a note above the panel says the axis is limited. The frequency axis shows the
+/// modes near the flutter frequency (unless [`VgPlot::all_frequencies`]; a note
+/// says how many it cuts) and starts at 0 when that costs at most half of it.
+/// The x axis runs from tick to tick, so both ends are labelled. Flutter points are red circles at g = 0 and at
 /// their frequency, with their label in the top panel; divergence points are dark
 /// triangles. Empty input gives a valid SVG saying "no data".
 pub fn vg_svg(plot: &VgPlot, width: u32, height: u32) -> Result<String, PlotError> {
@@ -127,22 +183,13 @@ fn draw_vg(c: &Canvas, plot: &VgPlot) -> Res {
     );
     let xr = axis_window(x_ext, (0.0, 1.0), false, 0.0);
     let (gr, g_clipped) = damping_window(&plot.modes);
-    let w_ext = plot.modes.iter().fold(None, |acc, m| {
-        let ws =
-            m.x.iter()
-                .zip(&m.frequency)
-                .filter(|(x, _)| ok(**x))
-                .map(|(_, w)| *w);
-        merge(acc, extent(ws))
-    });
-    let w_ext = merge(
-        w_ext,
-        extent(flutter.iter().chain(&divergence).map(|m| m.frequency)),
-    );
+    let (w_ext, w_cut) = frequency_extent(&plot.modes, &flutter, plot.all_frequencies);
+    let w_ext = merge(w_ext, extent(divergence.iter().map(|m| m.frequency)));
     let wr = axis_window(w_ext, (0.0, 1.0), true, 0.06);
 
     let lay = v_layout(c, &plot.title);
-    let gap = st.px(14.0);
+    // Room for the note on the frequency axis where it cuts modes.
+    let gap = st.px(if w_cut > 0 { 22.0 } else { 14.0 });
     let total = lay.plot_bottom - lay.plot_top - gap;
     let top_h = 0.56 * total;
     let (t0, t1) = (lay.plot_top, lay.plot_top + top_h);
@@ -176,7 +223,7 @@ fn draw_vg(c: &Canvas, plot: &VgPlot) -> Res {
     let lg = legend_layout(c, items, t1 - t0 - st.px(16.0));
 
     let panels = |right: f64| {
-        let xt = x_ticks_for(c, xr, right - left);
+        let (xr, xt) = x_ticks_to_ends(c, xr, right - left);
         let top = Panel {
             f: Frame {
                 r: Rect {
@@ -256,6 +303,7 @@ fn draw_vg(c: &Canvas, plot: &VgPlot) -> Res {
     top.xt = Ticks {
         values: bottom.xt.values.clone(),
         labels: Vec::new(),
+        offset: None,
     };
 
     draw_title(c, &plot.title, &lay)?;
@@ -273,10 +321,23 @@ fn draw_vg(c: &Canvas, plot: &VgPlot) -> Res {
             VPos::Bottom,
         )?;
     }
+    if w_cut > 0 {
+        let note = format!(
+            "frequency axis: the modes near flutter; {w_cut} other mode{} cut at the frame",
+            if w_cut == 1 { "" } else { "s" }
+        );
+        c.text(
+            &note,
+            (bottom.f.r.x1, b0 - st.px(2.0)),
+            st.note(),
+            HPos::Right,
+            VPos::Bottom,
+        )?;
+    }
     for p in [&top, &bottom] {
         draw_grid(c, p)?;
     }
-    let zl = (top.f.px((xr.0, 0.0)), top.f.px((xr.1, 0.0)));
+    let zl = (top.f.px((top.f.w.x.0, 0.0)), top.f.px((top.f.w.x.1, 0.0)));
     c.dashed(zl.0, zl.1, AXIS, st.stroke(1.0), 6.0)?;
     for (marks, col) in [(&flutter, FLUTTER), (&divergence, DIVERGENCE)] {
         for m in marks.iter() {
@@ -364,14 +425,44 @@ mod tests {
         ] {
             assert!(svg.contains(s), "missing {s:?}");
         }
-        for i in 0..plot.modes.len() {
+        for i in 0..2 {
             assert_eq!(
                 polylines(&svg, colour(i)),
                 2,
                 "mode {i}: one line per panel"
             );
         }
+        // Mode 3, at 164 rad/s against flutter at 72, is left out of the
+        // frequency panel (and the note says so).
+        assert_eq!(polylines(&svg, colour(2)), 1);
+        assert!(svg.contains("1 other mode cut at the frame"));
         assert!(svg.contains(&format!("fill=\"{}\"", hex(FLUTTER))));
+    }
+
+    /// Issue 26: Goland's panel spanned 0–600 rad/s for six modes and
+    /// squeezed the coalescence (48 → 70 rad/s) into its bottom 15 %. By
+    /// default the axis shows the modes near the flutter frequency.
+    #[test]
+    fn the_frequency_axis_shows_the_coalescence() {
+        let mut plot = vg_example();
+        let high = |k: f64| ModeCurve {
+            name: format!("mode at {k} rad/s"),
+            frequency: plot.modes[0].x.iter().map(|_| k).collect(),
+            ..plot.modes[0].clone()
+        };
+        plot.modes.truncate(2);
+        plot.modes.extend([high(340.0), high(580.0)]);
+        let (ext, cut) = frequency_extent(&plot.modes, &plot.flutter, false);
+        let (lo, hi) = ext.unwrap();
+        assert_eq!(cut, 2);
+        assert!(lo >= 49.0 && hi <= 101.0, "{lo}..{hi}");
+        let svg = vg_svg(&plot, 900, 760).unwrap();
+        assert!(svg.contains("2 other modes cut at the frame"));
+        plot.all_frequencies = true;
+        let (ext, cut) = frequency_extent(&plot.modes, &plot.flutter, true);
+        assert_eq!((ext.unwrap().1, cut), (580.0, 0));
+        plot.flutter.clear();
+        assert_eq!(frequency_extent(&plot.modes, &[], false).1, 0);
     }
 
     #[test]
