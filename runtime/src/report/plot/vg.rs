@@ -445,10 +445,11 @@ mod tests {
     #[test]
     fn the_frequency_axis_shows_the_coalescence() {
         let mut plot = vg_example();
+        let first = plot.modes[0].clone();
         let high = |k: f64| ModeCurve {
             name: format!("mode at {k} rad/s"),
-            frequency: plot.modes[0].x.iter().map(|_| k).collect(),
-            ..plot.modes[0].clone()
+            frequency: first.x.iter().map(|_| k).collect(),
+            ..first.clone()
         };
         plot.modes.truncate(2);
         plot.modes.extend([high(340.0), high(580.0)]);
@@ -576,7 +577,9 @@ mod tests {
 
     #[test]
     fn many_modes_and_small_canvas() {
-        let plot = many_modes();
+        let mut plot = many_modes();
+        // Every mode in both panels: the frequency axis shows them all.
+        plot.all_frequencies = true;
         let svg = vg_svg(&plot, 900, 760).unwrap();
         for i in 0..plot.modes.len() {
             assert!(polylines(&svg, colour(i)) >= 2);
