@@ -10,6 +10,7 @@
 
 pub mod aero;
 pub mod basis;
+pub mod bem;
 pub mod case;
 pub mod error;
 pub mod fan;

@@ -125,12 +125,19 @@ fn method<'a>(
         TheorySettings::Loewy {
             inflow_ratio,
             frequency_ratio,
-        } => harmonic(Deficiency::Loewy {
-            inflow_ratio,
-            radius,
-            blades,
-            frequency_ratio,
-        }),
+        } => {
+            let d = Deficiency::Loewy {
+                inflow_ratio,
+                radius,
+                blades,
+                frequency_ratio,
+            };
+            match settings.flow {
+                // h of eq. 2-10 from the operating state's λ(r) at each sweep point.
+                Some(op) => Theory::Harmonic(Box::new(StripTheory::with_flow(model, d, op))),
+                None => harmonic(d),
+            }
+        }
         TheorySettings::Wagner { aspect_ratio } => finite_state(wagner::jones_states(aspect_ratio)),
         TheorySettings::Peters2d { states } => finite_state(
             peters_2d::section_states(states)

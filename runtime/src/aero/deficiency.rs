@@ -96,6 +96,25 @@ pub enum MotionDeficiency {
 }
 
 impl MotionDeficiency {
+    /// This deficiency with Loewy's λ replaced by a local one (the steady
+    /// flow's at one station); Theodorsen's C(k) has none.
+    pub fn with_inflow(self, local: f64) -> MotionDeficiency {
+        match self {
+            MotionDeficiency::Loewy {
+                radius,
+                blades,
+                phase,
+                ..
+            } => MotionDeficiency::Loewy {
+                inflow_ratio: local,
+                radius,
+                blades,
+                phase,
+            },
+            theodorsen => theodorsen,
+        }
+    }
+
     /// C at local reduced frequency k on a section.
     pub fn eval(&self, k: f64, section: &Section) -> c64 {
         match *self {

@@ -14,8 +14,11 @@
 use super::deficiency::Deficiency;
 use super::loewy::loewy_resonance;
 use super::theodorsen::theodorsen;
+use super::wagner::lift_slope;
 use super::HarmonicAero;
 use crate::basis::{Basis, Integrator};
+use crate::bem::{Blade, InflowAtRadii, RotorOperating};
+use crate::case::Kind;
 use crate::model::Model;
 use crate::operating::Operating;
 use crate::quadrature::{SpanQuadrature, DEFAULT_NODES};
@@ -36,6 +39,10 @@ pub struct StripTheory<'a> {
     model: &'a Model<'a>,
     deficiency: Deficiency,
     quadrature: OnceLock<SpanQuadrature>,
+    /// The steady flow of `[operating]`, where it is computed: Loewy's λ at
+    /// each quadrature node (so h of eq. 2-10 is each station's own) in
+    /// place of the deficiency's one `analysis.inflow_ratio`.
+    flow: Option<(RotorOperating, OnceLock<InflowAtRadii<'a>>)>,
 }
 
 impl<'a> StripTheory<'a> {
@@ -44,7 +51,53 @@ impl<'a> StripTheory<'a> {
             model,
             deficiency,
             quadrature: OnceLock::new(),
+            flow: None,
         }
+    }
+
+    /// Strip theory whose Loewy wake spacing comes from the BEM flow of an
+    /// operating state at each station and sweep point.
+    pub fn with_flow(
+        model: &'a Model<'a>,
+        deficiency: Deficiency,
+        operating: RotorOperating,
+    ) -> Self {
+        StripTheory {
+            flow: Some((operating, OnceLock::new())),
+            ..StripTheory::new(model, deficiency)
+        }
+    }
+
+    fn quadrature(&self) -> &SpanQuadrature {
+        let m = self.model;
+        self.quadrature
+            .get_or_init(|| SpanQuadrature::new(&m.case.span, &m.basis, DEFAULT_NODES))
+    }
+
+    /// The steady flow at the quadrature nodes, where it is computed.
+    fn flow(&self) -> Option<&InflowAtRadii<'a>> {
+        let (operating, cell) = self.flow.as_ref()?;
+        Some(cell.get_or_init(|| {
+            let radii = self.quadrature().nodes.iter().map(|n| n.r).collect();
+            InflowAtRadii::new(*operating, blade_of(self.model), radii)
+        }))
+    }
+}
+
+/// The blade as the steady flow sees it: Q, the chord, and the case's lift
+/// slope (2π, or eq. 2-15's with `analysis.aspect_ratio`).
+pub fn blade_of<'a>(model: &'a Model<'a>) -> Blade<'a> {
+    let case = model.case;
+    Blade {
+        span: &case.span,
+        blades: match case.kind {
+            Kind::Rotor { blades, .. } => blades,
+            Kind::Wing => 1,
+        },
+        lift_slope: case
+            .analysis
+            .aspect_ratio
+            .map_or(2.0 * std::f64::consts::PI, lift_slope),
     }
 }
 
@@ -64,13 +117,19 @@ impl HarmonicAero for StripTheory<'_> {
                 &theodorsen,
             );
         }
-        let q = self
-            .quadrature
-            .get_or_init(|| SpanQuadrature::new(&m.case.span, &m.basis, DEFAULT_NODES));
+        let q = self.quadrature();
         let c = d.at(omega, at.rotor_speed);
-        rotor_force(q, m.basis.nw, m.basis.nt, rho, omega, at, &|k, s| {
-            c.eval(k, s)
-        })
+        match self.flow() {
+            None => rotor_force(q, m.basis.nw, m.basis.nt, rho, omega, at, &|k, _, s| {
+                c.eval(k, s)
+            }),
+            Some(flow) => {
+                let lambda = flow.at(at.rotor_speed);
+                rotor_force(q, m.basis.nw, m.basis.nt, rho, omega, at, &|k, node, s| {
+                    c.with_inflow(lambda[node]).eval(k, s)
+                })
+            }
+        }
     }
 
     /// Loewy's C(k, h, m) near resonance at three-quarter radius.
@@ -86,6 +145,9 @@ impl HarmonicAero for StripTheory<'_> {
         };
         let w = at.rotor_speed;
         let bt = self.model.case.span.section_at(0.75 * radius).half_chord();
+        let inflow_ratio = self
+            .flow()
+            .map_or(inflow_ratio, |f| f.at_radius(w, 0.75 * radius));
         let h = Deficiency::wake_spacing(inflow_ratio, radius, bt, blades);
         let m = Deficiency::frequency_ratio(frequency_ratio, omega, w, blades);
         let k = bt * omega / (0.75 * w * radius);
@@ -265,7 +327,7 @@ pub(crate) fn force_of_coefficients(
 /// The generalized aerodynamic force F of a rotating blade at ψ = 90° (eqs.
 /// 4-10, 4-19..4-22 with U = Ωr + U∞ of eq. 4-30), by Gauss–Legendre
 /// quadrature: the local reduced frequency k(r) = bω/U(r) makes the
-/// integrand non-polynomial. `deficiency(k, section)` gives C at a node
+/// integrand non-polynomial. `deficiency(k, i, section)` gives C at node i
 /// (Theodorsen's C(k) or Loewy's C(k, h, m)); where U = 0 the circulatory
 /// terms vanish and C is not evaluated. U(r) = U∞ + Ωr of the operating
 /// point. Same signs as [`wing_force`].
@@ -276,17 +338,18 @@ pub fn rotor_force(
     rho: f64,
     omega: f64,
     at: &Operating,
-    deficiency: &dyn Fn(f64, &Section) -> c64,
+    deficiency: &dyn Fn(f64, usize, &Section) -> c64,
 ) -> Mat<c64> {
     let coefficients: Vec<[c64; 4]> = quadrature
         .nodes
         .iter()
-        .map(|node| {
+        .enumerate()
+        .map(|(i, node)| {
             let s = &node.section;
             let b = s.half_chord();
             let u = at.speed_at(node.r);
             let c = if u > 0.0 {
-                deficiency(b * omega / u, s)
+                deficiency(b * omega / u, i, s)
             } else {
                 c64::new(0.5, 0.0)
             };
@@ -414,7 +477,7 @@ mod tests {
                 rho,
                 omega,
                 &at,
-                &|k, _| theodorsen(k),
+                &|k, _, _| theodorsen(k),
             );
             let n = exact.nrows();
             let scale = (0..n).map(|i| exact[(i, i)].norm()).fold(0.0, f64::max);

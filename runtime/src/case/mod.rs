@@ -132,6 +132,8 @@ pub struct Case {
     pub mode_damping: Vec<f64>,
     pub analysis: Analysis,
     pub sweep: Option<Sweep>,
+    /// `[operating]`: the rotor's operating state, which sets the steady flow.
+    pub operating: Option<crate::bem::RotorOperating>,
 }
 
 /// Reads and validates a case file, applying overrides first.

@@ -7,6 +7,7 @@ use super::{
     bad, first_line, BasisKind, ExpansionMethod, FlapRoot, Invalid, Method, SweepVariable,
     MAX_TERMS,
 };
+use crate::bem::InflowSource;
 use schemars::{JsonSchema, Schema};
 use serde::Deserialize;
 
@@ -27,6 +28,7 @@ pub(crate) struct RawCase {
     pub(super) air: Option<RawAir>,
     pub(super) analysis: Option<RawAnalysis>,
     pub(super) sweep: Option<RawSweep>,
+    pub(super) operating: Option<RawOperating>,
 }
 
 /// What `structure.kind` names.
@@ -244,6 +246,43 @@ pub(super) struct RawSweep {
     pub(super) points: i64,
 }
 
+/// Rotor only: the operating state that sets the steady flow through the
+/// disk (blade-element momentum theory, docs/theory.md "Rotor operating
+/// point"). A helicopter gives collective_pitch_deg, a wind turbine
+/// wind_speed.
+#[derive(Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+#[schemars(rename = "Operating")]
+pub(super) struct RawOperating {
+    /// "bem" (default): λ(r) by blade-element momentum theory at each
+    /// station | "momentum": one uniform λ (helicopter) | "given":
+    /// analysis.inflow_ratio (the default where that key is present).
+    pub(super) inflow: Option<InflowSource>,
+    /// Prandtl's tip loss in the BEM balance (default true; "bem" only).
+    pub(super) tip_loss: Option<bool>,
+    /// Helicopter: blade pitch θ at 0.75 R, degrees, in (−30, 30).
+    #[schemars(range(min = -30, max = 30))]
+    pub(super) collective_pitch_deg: Option<f64>,
+    /// Linear twist θ(R) − θ(root axis), degrees (default 0; negative:
+    /// nose down toward the tip).
+    #[schemars(range(min = -45, max = 45))]
+    pub(super) twist_deg: Option<f64>,
+    /// Helicopter: axial climb speed V_c ≥ 0, m/s (default 0: hover).
+    #[schemars(range(min = 0))]
+    pub(super) climb_speed: Option<f64>,
+    /// Wind turbine: wind speed V > 0, m/s.
+    #[schemars(extend("exclusiveMinimum" = 0))]
+    pub(super) wind_speed: Option<f64>,
+    /// Wind turbine: blade pitch at the tip, degrees toward feather, in
+    /// [0, 45) (default 0).
+    #[schemars(range(min = 0, max = 45))]
+    pub(super) pitch_deg: Option<f64>,
+    /// The rated (operating) rotor speed, rpm (> 0): flutter margins are
+    /// given against it; default structure.rotor_speed_rpm.
+    #[schemars(extend("exclusiveMinimum" = 0))]
+    pub(super) rated_rotor_speed_rpm: Option<f64>,
+}
+
 /// The schema of `analysis.method`: the methods and what each is.
 fn analysis_method(schema: &mut Schema) {
     let names: Vec<&str> = Method::ALL.iter().map(|m| m.name()).collect();
@@ -270,13 +309,14 @@ pub(super) fn read(table: toml::Table) -> Result<RawCase, (Option<String>, Strin
 
 /// The keys that hold tables, and those that hold arrays of tables: serde
 /// would read a table's keys from an array too (`air = [5.0]` as density 5).
-const TABLES: [&str; 6] = [
+const TABLES: [&str; 7] = [
     "structure",
     "structure.section",
     "expansion",
     "air",
     "analysis",
     "sweep",
+    "operating",
 ];
 const TABLE_ARRAYS: [&str; 2] = ["structure.segment", "structure.station"];
 

@@ -7,6 +7,7 @@
 //! as `--set` overrides, so one rule covers the file and the command line.
 
 use super::{Case, Kind, Method, Sweep, SweepVariable};
+use crate::bem::{InflowSource, RotorOperating};
 use crate::error::InputError;
 use crate::operating::rpm_to_rad_s;
 
@@ -77,6 +78,10 @@ pub struct FlutterSettings {
     pub forward_speed: f64,
     /// How many modes are tracked, from the lowest up.
     pub tracked_modes: usize,
+    /// `[operating]` where the through-flow is computed from it (inflow
+    /// "bem" or "momentum"): Loewy's wake spacing then comes from its λ(r)
+    /// at each sweep point instead of `analysis.inflow_ratio`.
+    pub flow: Option<RotorOperating>,
     /// Keys the analysis ignores, in words.
     pub warnings: Vec<String>,
 }
@@ -173,6 +178,7 @@ impl FlutterSettings {
                 }
             }
         };
+        let flow = computed_flow(case, method, sweep.variable, forward_speed, &mut warnings)?;
         Ok(FlutterSettings {
             method,
             theory,
@@ -181,9 +187,41 @@ impl FlutterSettings {
             to,
             forward_speed,
             tracked_modes: a.tracked_modes.unwrap_or(DEFAULT_TRACKED_MODES),
+            flow,
             warnings,
         })
     }
+}
+
+/// The operating state whose flow the theory reads, where `[operating]`
+/// computes it: BEM is written for hover, axial climb and an axial wind,
+/// so a forward-flight sweep refuses it; Loewy's wake spacing reads it; the
+/// dynamic-inflow models' steady inflow is still `analysis.inflow_ratio`.
+fn computed_flow(
+    case: &Case,
+    method: Method,
+    variable: SweepVariable,
+    forward_speed: f64,
+    warnings: &mut Vec<String>,
+) -> Result<Option<RotorOperating>, InputError> {
+    let Some(op) = case.operating.filter(|o| o.inflow != InflowSource::Given) else {
+        return Ok(None);
+    };
+    let bad = |key: &str, msg: &str| InputError::new(&case.file, Some(key), None, msg.to_string());
+    if variable == SweepVariable::ForwardSpeed || forward_speed != 0.0 {
+        return Err(bad("operating.inflow", "the blade-element momentum flow is that of hover, axial climb or an axial wind: a forward-flight sweep needs operating.inflow = \"given\" with analysis.inflow_ratio"));
+    }
+    match method {
+        Method::LoewyK => {}
+        Method::PittPetersP | Method::PetersHeP => {
+            return Err(bad("operating.inflow", "the dynamic-inflow models take their steady inflow from analysis.inflow_ratio: set operating.inflow = \"given\" (the BEM flow feeds loewy-k's wake spacing)"));
+        }
+        _ => warnings.push(format!(
+            "the steady flow of [operating] does not enter {}'s loads (the local speed is Ωr)",
+            method.name()
+        )),
+    }
+    Ok(Some(op))
 }
 
 #[cfg(test)]

@@ -8,6 +8,7 @@ use super::{
 };
 use std::path::Path;
 
+mod operating;
 mod span;
 
 fn positive(key: &str, v: f64) -> Result<f64, Invalid> {
@@ -294,6 +295,16 @@ pub(super) fn validate(path: &Path, raw: RawCase) -> Result<Case, Invalid> {
         }
     };
 
+    let operating = match &raw.operating {
+        None => None,
+        Some(o) => Some(operating::validate_operating(
+            o,
+            kind,
+            &span,
+            analysis.inflow_ratio.is_some(),
+        )?),
+    };
+
     Ok(Case {
         file: path.to_path_buf(),
         title: raw.title.unwrap_or_else(|| "untitled case".to_string()),
@@ -305,6 +316,7 @@ pub(super) fn validate(path: &Path, raw: RawCase) -> Result<Case, Invalid> {
         mode_damping,
         analysis,
         sweep,
+        operating,
     })
 }
 

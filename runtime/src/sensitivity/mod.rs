@@ -261,6 +261,12 @@ enum Support {
 /// blades, and loewy-k (hover); no structural damping. Bad input otherwise.
 fn supported(case: &Case, settings: &FlutterSettings) -> Result<Support, InputError> {
     let refuse = |key: &str, why: String| InputError::new(&case.file, Some(key), None, why);
+    if settings.flow.is_some() {
+        return Err(refuse(
+            "operating.inflow",
+            "sensitivities take the inflow as given (the derivatives of the BEM flow along the speeds and the section properties are not carried): set operating.inflow = \"given\" with analysis.inflow_ratio".into(),
+        ));
+    }
     let support = match settings.theory {
         TheorySettings::Wagner { aspect_ratio } => {
             Support::StateSpace(wagner::jones_states(aspect_ratio))

@@ -1,0 +1,153 @@
+//! The rotor operating point (`[operating]`, `bem`): the steady flow it
+//! computes reaches Loewy's wake spacing as the same λ given explicitly
+//! would, is recomputed at each rotor speed of a sweep, and bad keys are
+//! named with their file and line.
+
+use aeroflutter::aero::strip::blade_of;
+use aeroflutter::bem::InflowAtRadii;
+use aeroflutter::case::{self, FlutterSettings, Override};
+use aeroflutter::flutter;
+use aeroflutter::model::Model;
+use aeroflutter::operating::rpm_to_rad_s;
+use std::path::{Path, PathBuf};
+
+fn shipped(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../cases")
+        .join(name)
+}
+
+fn sets(list: &[&str]) -> Vec<Override> {
+    list.iter().map(|s| Override::parse(s).unwrap()).collect()
+}
+
+/// Couch's blade in hover at 8° collective with the uniform momentum
+/// inflow: loewy-k gives the same flutter points (1e-9) as with that λ
+/// given as analysis.inflow_ratio, and a different boundary from λ = 0.
+#[test]
+fn loewy_with_the_momentum_inflow_is_loewy_with_that_lambda_given() {
+    let path = shipped("couch-hover.toml");
+    // The uniform inflow has no tip loss (operating.tip_loss is refused with it).
+    let text = std::fs::read_to_string(&path)
+        .unwrap()
+        .replace("tip_loss = true", "");
+    let load = |list: &[&str]| case::parse(&path, &text, &sets(list)).unwrap();
+    let computed = load(&["operating.inflow=\"momentum\"", "sweep.points=16"]);
+    let model = Model::new(&computed).unwrap();
+    let op = computed.operating.expect("an operating state");
+    let lambda = op
+        .flow(&blade_of(&model), rpm_to_rad_s(203.0), 1.225)
+        .unwrap()
+        .inflow_ratio_75;
+    assert!(lambda > 0.01 && lambda < 0.1, "{lambda}");
+    let given = load(&[
+        "operating.inflow=\"given\"",
+        &format!("analysis.inflow_ratio={lambda:e}"),
+        "sweep.points=16",
+    ]);
+    let a = flutter::analyse(&computed).unwrap();
+    let b = flutter::analyse(&given).unwrap();
+    assert!(
+        !a.flutter.is_empty(),
+        "Couch in hover flutters in the sweep"
+    );
+    assert_eq!(a.flutter.len(), b.flutter.len());
+    for (p, q) in a.flutter.iter().zip(&b.flutter) {
+        assert_eq!(p.mode, q.mode);
+        assert!(
+            (p.speed / q.speed - 1.0).abs() < 1e-9,
+            "{} vs {}",
+            p.speed,
+            q.speed
+        );
+        assert!((p.frequency / q.frequency - 1.0).abs() < 1e-9);
+    }
+}
+
+/// A wind turbine's λ(r) = V(1 − a)/(ΩR) falls as the rotor speeds up at a
+/// fixed wind, station by station; a hovering helicopter's does not depend
+/// on Ω (λ(r) of eq. B-3 holds no Ω); a climbing one's does.
+#[test]
+fn a_rotor_speed_sweep_recomputes_the_flow() {
+    let turbine = case::load(&shipped("nrel-5mw-rated.toml"), &[]).unwrap();
+    let model = Model::new(&turbine).unwrap();
+    let radii: Vec<f64> = (1..=9).map(|i| 61.5 * f64::from(i) / 10.0).collect();
+    let field = InflowAtRadii::new(turbine.operating.unwrap(), blade_of(&model), radii.clone());
+    let (slow, fast) = (field.at(rpm_to_rad_s(8.0)), field.at(rpm_to_rad_s(16.0)));
+    for i in 0..radii.len() {
+        assert!(slow[i] > fast[i] && fast[i] > 0.0, "r = {}", radii[i]);
+    }
+    let hover = case::load(&shipped("couch-hover.toml"), &[]).unwrap();
+    let model = Model::new(&hover).unwrap();
+    let at = |climb: &str| {
+        let c = case::load(&shipped("couch-hover.toml"), &sets(&[climb])).unwrap();
+        InflowAtRadii::new(c.operating.unwrap(), blade_of(&model), vec![5.0, 8.0])
+    };
+    let still = at("operating.climb_speed=0");
+    assert_eq!(still.at(15.0), still.at(25.0));
+    let climbing = at("operating.climb_speed=5");
+    assert!(climbing.at(15.0)[0] > climbing.at(25.0)[0]);
+}
+
+/// Bad operating keys: one sentence naming the file, the key and the line.
+#[test]
+fn bad_operating_keys_are_named() {
+    let text = std::fs::read_to_string(shipped("couch-hover.toml")).unwrap();
+    let line_of = |key: &str| {
+        text.lines()
+            .position(|l| l.trim_start().starts_with(key))
+            .map(|i| i + 1)
+    };
+    for (edit, key, start) in [
+        (
+            ("collective_pitch_deg = ", "collective_pitch_deg = 95 #"),
+            "operating.collective_pitch_deg",
+            "must be an angle in (-30, 30) degrees, not 95",
+        ),
+        (
+            (
+                "collective_pitch_deg = ",
+                "wind_speed = 9\ncollective_pitch_deg = ",
+            ),
+            "operating.wind_speed",
+            "a helicopter rotor (collective_pitch_deg) has no wind speed",
+        ),
+        (
+            ("twist_deg = ", "pitch_deg = 2\ntwist_deg = "),
+            "operating.pitch_deg",
+            "is a wind turbine's pitch",
+        ),
+    ] {
+        let changed = text.replacen(edit.0, edit.1, 1);
+        let e = case::parse(Path::new("couch-hover.toml"), &changed, &[]).unwrap_err();
+        assert_eq!(e.key.as_deref(), Some(key), "{e}");
+        assert!(e.message.starts_with(start), "{e}");
+        let name = key.rsplit('.').next().unwrap();
+        let want = changed
+            .lines()
+            .position(|l| l.trim_start().starts_with(name))
+            .map(|i| i + 1);
+        assert_eq!(e.line, want, "{e}");
+        assert!(line_of("[operating]").is_some());
+    }
+    let wing = case::load(&shipped("goland.toml"), &sets(&["operating.wind_speed=10"]));
+    assert_eq!(wing.unwrap_err().key.as_deref(), Some("operating"));
+    let both = case::load(
+        &shipped("couch-hover.toml"),
+        &sets(&["operating.inflow=\"bem\"", "analysis.inflow_ratio=0.02"]),
+    );
+    assert_eq!(
+        both.unwrap_err().key.as_deref(),
+        Some("analysis.inflow_ratio")
+    );
+    let forward = case::load(
+        &shipped("couch-hover.toml"),
+        &sets(&[
+            "analysis.forward_speed=10",
+            "analysis.method=\"theodorsen-pk\"",
+        ]),
+    )
+    .unwrap();
+    let e = FlutterSettings::of(&forward).unwrap_err();
+    assert_eq!(e.key.as_deref(), Some("operating.inflow"));
+}
