@@ -7,8 +7,8 @@ use aeroflutter::aero::strip::blade_of;
 use aeroflutter::bem::InflowAtRadii;
 use aeroflutter::case::{self, FlutterSettings, Override};
 use aeroflutter::flutter;
-use aeroflutter::model::Model;
 use aeroflutter::operating::rpm_to_rad_s;
+use aeroflutter::report::operating::OperatingDocument;
 use std::path::{Path, PathBuf};
 
 fn shipped(name: &str) -> PathBuf {
@@ -27,16 +27,16 @@ fn sets(list: &[&str]) -> Vec<Override> {
 #[test]
 fn loewy_with_the_momentum_inflow_is_loewy_with_that_lambda_given() {
     let path = shipped("couch-hover.toml");
-    // The uniform inflow has no tip loss (operating.tip_loss is refused with it).
-    let text = std::fs::read_to_string(&path)
-        .unwrap()
-        .replace("tip_loss = true", "");
-    let load = |list: &[&str]| case::parse(&path, &text, &sets(list)).unwrap();
-    let computed = load(&["operating.inflow=\"momentum\"", "sweep.points=16"]);
-    let model = Model::new(&computed).unwrap();
+    let load = |list: &[&str]| case::load(&path, &sets(list)).unwrap();
+    // The uniform inflow has no tip loss (operating.tip_loss = true is refused with it).
+    let computed = load(&[
+        "operating.inflow=\"momentum\"",
+        "operating.tip_loss=false",
+        "sweep.points=16",
+    ]);
     let op = computed.operating.expect("an operating state");
     let lambda = op
-        .flow(&blade_of(&model), rpm_to_rad_s(203.0), 1.225)
+        .flow(&blade_of(&computed), rpm_to_rad_s(203.0), 1.225)
         .unwrap()
         .inflow_ratio_75;
     assert!(lambda > 0.01 && lambda < 0.1, "{lambda}");
@@ -52,6 +52,17 @@ fn loewy_with_the_momentum_inflow_is_loewy_with_that_lambda_given() {
         "Couch in hover flutters in the sweep"
     );
     assert_eq!(a.flutter.len(), b.flutter.len());
+    // The JSON's operating state: hover momentum's C_T = 2λ² at every point,
+    // the margin against the rated (here nominal) 203 rpm; none where λ is given.
+    let doc = OperatingDocument::of(&computed, &a).expect("a computed flow");
+    assert_eq!(doc.rotor_speed_rpm.len(), a.trace.parameters.len());
+    for (l, ct) in doc.inflow_ratio_75.iter().zip(&doc.thrust_coefficient) {
+        assert_eq!(*l, lambda);
+        assert!((ct - 2.0 * l * l).abs() < 1e-15, "{ct}");
+    }
+    let margin = doc.flutter_margin.expect("a flutter point");
+    assert!((margin - a.flutter[0].speed / rpm_to_rad_s(203.0)).abs() < 1e-12);
+    assert!(OperatingDocument::of(&given, &b).is_none());
     for (p, q) in a.flutter.iter().zip(&b.flutter) {
         assert_eq!(p.mode, q.mode);
         assert!(
@@ -70,18 +81,20 @@ fn loewy_with_the_momentum_inflow_is_loewy_with_that_lambda_given() {
 #[test]
 fn a_rotor_speed_sweep_recomputes_the_flow() {
     let turbine = case::load(&shipped("nrel-5mw-rated.toml"), &[]).unwrap();
-    let model = Model::new(&turbine).unwrap();
     let radii: Vec<f64> = (1..=9).map(|i| 61.5 * f64::from(i) / 10.0).collect();
-    let field = InflowAtRadii::new(turbine.operating.unwrap(), blade_of(&model), radii.clone());
+    let field = InflowAtRadii::new(
+        turbine.operating.unwrap(),
+        blade_of(&turbine),
+        radii.clone(),
+    );
     let (slow, fast) = (field.at(rpm_to_rad_s(8.0)), field.at(rpm_to_rad_s(16.0)));
     for i in 0..radii.len() {
         assert!(slow[i] > fast[i] && fast[i] > 0.0, "r = {}", radii[i]);
     }
     let hover = case::load(&shipped("couch-hover.toml"), &[]).unwrap();
-    let model = Model::new(&hover).unwrap();
     let at = |climb: &str| {
         let c = case::load(&shipped("couch-hover.toml"), &sets(&[climb])).unwrap();
-        InflowAtRadii::new(c.operating.unwrap(), blade_of(&model), vec![5.0, 8.0])
+        InflowAtRadii::new(c.operating.unwrap(), blade_of(&hover), vec![5.0, 8.0])
     };
     let still = at("operating.climb_speed=0");
     assert_eq!(still.at(15.0), still.at(25.0));

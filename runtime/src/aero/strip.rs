@@ -18,7 +18,7 @@ use super::wagner::lift_slope;
 use super::HarmonicAero;
 use crate::basis::{Basis, Integrator};
 use crate::bem::{Blade, InflowAtRadii, RotorOperating};
-use crate::case::Kind;
+use crate::case::{Case, Kind};
 use crate::model::Model;
 use crate::operating::Operating;
 use crate::quadrature::{SpanQuadrature, DEFAULT_NODES};
@@ -79,15 +79,14 @@ impl<'a> StripTheory<'a> {
         let (operating, cell) = self.flow.as_ref()?;
         Some(cell.get_or_init(|| {
             let radii = self.quadrature().nodes.iter().map(|n| n.r).collect();
-            InflowAtRadii::new(*operating, blade_of(self.model), radii)
+            InflowAtRadii::new(*operating, blade_of(self.model.case), radii)
         }))
     }
 }
 
 /// The blade as the steady flow sees it: Q, the chord, and the case's lift
 /// slope (2π, or eq. 2-15's with `analysis.aspect_ratio`).
-pub fn blade_of<'a>(model: &'a Model<'a>) -> Blade<'a> {
-    let case = model.case;
+pub fn blade_of(case: &Case) -> Blade<'_> {
     Blade {
         span: &case.span,
         blades: match case.kind {

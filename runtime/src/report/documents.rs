@@ -2,6 +2,7 @@
 //! `Serialize` types: what each key holds is said once, in its type.
 
 use super::flutter::{display_speed, variable_label};
+use super::operating::OperatingDocument;
 use crate::case::{Case, Kind, SweepVariable};
 use crate::error::Error;
 use crate::fan::Fan;
@@ -282,6 +283,10 @@ pub struct FlutterDocument<'a> {
     /// g_j of `structure.mode_damping`, when the case gives them.
     #[serde(skip_serializing_if = "<[f64]>::is_empty")]
     pub mode_damping: &'a [f64],
+    /// The rotor's operating state per sweep point, where `[operating]`
+    /// computes the flow.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub operating: Option<OperatingDocument>,
     pub warnings: &'a [String],
 }
 
@@ -365,6 +370,7 @@ impl<'a> FlutterDocument<'a> {
             iteration: a.trace.work.map(IterationEntry::of),
             structural_damping: case.structural_damping,
             mode_damping: &case.mode_damping,
+            operating: OperatingDocument::of(case, a),
             warnings: &a.warnings,
         }
     }

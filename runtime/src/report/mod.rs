@@ -5,6 +5,7 @@ pub mod documents;
 pub mod fan;
 pub mod flutter;
 pub mod modes;
+pub mod operating;
 pub mod output;
 pub mod plot;
 pub mod sensitivity;

@@ -110,10 +110,10 @@ pub(super) fn validate_operating(
                 "\"momentum\" is a helicopter rotor's uniform inflow: a wind turbine's induction is \"bem\" (or \"given\")",
             ));
         }
-        if raw.tip_loss.is_some() {
+        if raw.tip_loss == Some(true) {
             return Err(bad(
                 "operating.tip_loss",
-                "applies to inflow = \"bem\": the uniform momentum inflow has no stations to lose lift at",
+                "applies to inflow = \"bem\": the uniform momentum inflow has no stations to lose lift at (set it to false)",
             ));
         }
     }

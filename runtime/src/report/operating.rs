@@ -1,0 +1,107 @@
+//! The rotor's operating state at every sweep point of a flutter analysis
+//! whose through-flow `[operating]` computes (`flutter --json`, key
+//! `operating`): λ and Loewy's h at 0.75 R, thrust, power, the tip's Mach
+//! number and inflow angle, and the flutter margin against the rated speed.
+
+use crate::aero::strip::blade_of;
+use crate::bem::{InflowSource, RotorState};
+use crate::case::{Case, Kind, SweepVariable};
+use crate::flutter::FlutterAnalysis;
+use crate::operating::rad_s_to_rpm;
+use serde::Serialize;
+use std::f64::consts::PI;
+
+/// The speed of sound of the tip Mach number, m/s: the standard sea-level value.
+pub const SPEED_OF_SOUND: f64 = 340.294;
+
+/// The operating state, one entry per solved sweep point.
+#[derive(Serialize)]
+pub struct OperatingDocument {
+    /// "helicopter" or "wind turbine".
+    pub state: &'static str,
+    /// "bem" or "momentum".
+    pub inflow: &'static str,
+    pub rotor_speed_rpm: Vec<f64>,
+    /// λ at 0.75 R: the through-flow at the disk over ΩR.
+    pub inflow_ratio_75: Vec<f64>,
+    /// Loewy's h = 2πλR/(bQ) at 0.75 R (eq. 2-10).
+    pub wake_spacing_75: Vec<f64>,
+    /// C_T: T/(ρπR²(ΩR)²) of a helicopter, T/(½ρπR²V²) of a wind turbine.
+    pub thrust_coefficient: Vec<f64>,
+    pub thrust_n: Vec<f64>,
+    /// Induced power of a helicopter, the power taken from the wind by a turbine, W.
+    pub power_w: Vec<f64>,
+    /// ΩR √(1 + λ_tip²) over the sea-level speed of sound.
+    pub tip_mach: Vec<f64>,
+    /// φ at the tip, degrees.
+    pub tip_inflow_angle_deg: Vec<f64>,
+    /// ΩR/V of a wind turbine.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tip_speed_ratio: Option<Vec<f64>>,
+    /// `operating.rated_rotor_speed_rpm`, or structure.rotor_speed_rpm.
+    pub rated_rotor_speed_rpm: f64,
+    /// The first flutter point's rotor speed over the rated one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub flutter_margin: Option<f64>,
+}
+
+impl OperatingDocument {
+    /// The document of a rotor-speed sweep whose flow is computed; None
+    /// otherwise (a given λ, a wing, another sweep) and where the flow fails.
+    pub fn of(case: &Case, a: &FlutterAnalysis) -> Option<OperatingDocument> {
+        let op = case.operating?;
+        let Kind::Rotor {
+            rotor_speed: nominal,
+            blades,
+            ..
+        } = case.kind
+        else {
+            return None;
+        };
+        if op.inflow == InflowSource::Given || a.variable != SweepVariable::RotorSpeed {
+            return None;
+        }
+        let blade = blade_of(case);
+        let radius = case.span.tip;
+        let b75 = case.span.section_at(0.75 * radius).half_chord();
+        let flows: Vec<_> = a
+            .trace
+            .parameters
+            .iter()
+            .map(|&w| op.flow(&blade, w, case.air_density))
+            .collect::<Result<_, _>>()
+            .ok()?;
+        let column = |f: &dyn Fn(&crate::bem::RotorFlow) -> f64| flows.iter().map(f).collect();
+        let rated = op.rated_rotor_speed.unwrap_or(nominal);
+        Some(OperatingDocument {
+            state: match op.state {
+                RotorState::Helicopter { .. } => "helicopter",
+                RotorState::WindTurbine { .. } => "wind turbine",
+            },
+            inflow: if op.inflow == InflowSource::Bem {
+                "bem"
+            } else {
+                "momentum"
+            },
+            rotor_speed_rpm: column(&|f| rad_s_to_rpm(f.rotor_speed)),
+            inflow_ratio_75: column(&|f| f.inflow_ratio_75),
+            wake_spacing_75: column(&|f| {
+                2.0 * PI * f.inflow_ratio_75 * radius / (b75 * f64::from(blades))
+            }),
+            thrust_coefficient: column(&|f| f.thrust_coefficient),
+            thrust_n: column(&|f| f.thrust),
+            power_w: column(&|f| f.power),
+            tip_mach: column(&|f| {
+                let tip = f.rotor_speed * radius;
+                tip * f.tip_inflow_angle.tan().hypot(1.0) / SPEED_OF_SOUND
+            }),
+            tip_inflow_angle_deg: column(&|f| f.tip_inflow_angle.to_degrees()),
+            tip_speed_ratio: flows
+                .iter()
+                .map(|f| f.tip_speed_ratio)
+                .collect::<Option<Vec<f64>>>(),
+            rated_rotor_speed_rpm: rad_s_to_rpm(rated),
+            flutter_margin: a.flutter.first().map(|p| p.speed / rated),
+        })
+    }
+}
