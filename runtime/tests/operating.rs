@@ -88,8 +88,8 @@ fn a_rotor_speed_sweep_recomputes_the_flow() {
         radii.clone(),
     );
     let (slow, fast) = (field.at(rpm_to_rad_s(8.0)), field.at(rpm_to_rad_s(16.0)));
-    for i in 0..radii.len() {
-        assert!(slow[i] > fast[i] && fast[i] > 0.0, "r = {}", radii[i]);
+    for ((r, s), f) in radii.iter().zip(slow.iter()).zip(fast.iter()) {
+        assert!(s > f && *f > 0.0, "r = {r}");
     }
     let hover = case::load(&shipped("couch-hover.toml"), &[]).unwrap();
     let at = |climb: &str| {
