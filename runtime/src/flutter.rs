@@ -2,12 +2,14 @@
 //! solver, tracks the modes, refines the flutter crossings, scans for
 //! divergence — and concludes with a [`Verdict`].
 
-use crate::case::{Case, FlutterSettings, Method, SweepVariable};
+use crate::aero::loewy;
+use crate::case::{Case, FlutterSettings, Method, SweepVariable, TheorySettings};
 use crate::error::{AnalysisError, Error};
 use crate::linalg;
 use crate::model::Model;
-use crate::problem::{above_zero, linspace, FlutterProblem};
-use crate::solver::{trace, DivergencePoint, FlutterPoint, Trace};
+use crate::modes::natural_modes;
+use crate::problem::{above_zero, linspace, FlutterProblem, SolverKind};
+use crate::solver::{trace, DivergencePoint, FlutterPoint, Plant, StartModes, Trace};
 use faer::Mat;
 use rayon::prelude::*;
 
@@ -24,6 +26,9 @@ pub struct FlutterAnalysis {
     pub flutter: Vec<FlutterPoint>,
     pub divergence: Vec<DivergencePoint>,
     pub verdict: Verdict,
+    /// The singular point of the theory the whole sweep sits on, in words
+    /// (Loewy's resonance): the verdict holds there only, not nearby.
+    pub singular: Option<String>,
     pub warnings: Vec<String>,
 }
 
@@ -35,11 +40,21 @@ pub enum Verdict {
     /// A mode is already unstable at the start of the sweep: the boundary
     /// lies below it.
     UnstableAtStart { mode: usize, damping: f64 },
+    /// The static aeroelastic stiffness has a negative eigenvalue already at
+    /// the first point of the divergence scan, `at`: divergence lies below
+    /// the sweep.
+    DivergentAtStart { at: f64 },
     /// No tracked mode crosses to instability in the sweep.
     Stable,
-    /// No crossing was found, but some sweep points could not be solved: the
-    /// sweep cannot back "no flutter".
-    Incomplete { failed: usize, points: usize },
+    /// No crossing was found, but some sweep points (`failed` of `points`)
+    /// or divergence-scan points (`divergence_failed` of `divergence_points`)
+    /// could not be solved: the sweep cannot back "no flutter".
+    Incomplete {
+        failed: usize,
+        points: usize,
+        divergence_failed: usize,
+        divergence_points: usize,
+    },
     /// The damping stays within round-off everywhere (e.g. near vacuum): a
     /// neutral structure, whose sign flips of g are noise, not flutter.
     Neutral { damping_scale: f64 },
@@ -65,17 +80,30 @@ pub(crate) fn failure_summary(
 }
 
 /// The flutter points inside [from, to], the verdict, and the warnings of a
-/// trace (`describe` names a sweep parameter).
+/// trace and its divergence scan (`describe` names a sweep parameter).
 pub(crate) fn conclude(
     trace: &Trace,
-    from: f64,
-    to: f64,
+    scan: &DivergenceScan,
+    (from, to): (f64, f64),
     describe: &dyn Fn(f64) -> String,
 ) -> (Vec<FlutterPoint>, Verdict, Vec<String>) {
     let mut warnings: Vec<String> =
         failure_summary(&trace.failures, trace.parameters.len(), describe)
             .into_iter()
             .collect();
+    for d in &trace.drifts {
+        let kind = trace.branches[d.mode - 1].kind.name();
+        warnings.push(format!(
+            "mode {} ({kind}) is no longer the structure's own mode at {} of {} sweep points (from {}: its root, at {:.4} rad/s, has MAC {:.3} with the natural mode of {:.4} rad/s there — a heavily damped mode followed onto another root); it is shown as a gap there",
+            d.mode,
+            d.points,
+            trace.parameters.len(),
+            describe(d.first),
+            d.frequency,
+            d.identity.mac,
+            d.identity.own_frequency
+        ));
+    }
     for g in &trace.gaps {
         let kind = trace.branches[g.mode - 1].kind.name();
         warnings.push(format!(
@@ -111,16 +139,20 @@ pub(crate) fn conclude(
     let unstable = trace.unstable_at(from);
     let verdict = if let Some(&(mode, damping)) = unstable.first() {
         Verdict::UnstableAtStart { mode, damping }
+    } else if let Some(at) = scan.divergent_at_start {
+        Verdict::DivergentAtStart { at }
     } else if !flutter.is_empty() {
         Verdict::Flutter
     } else if trace.is_neutral() {
         Verdict::Neutral {
             damping_scale: trace.damping_scale,
         }
-    } else if !trace.failures.is_empty() {
+    } else if !trace.failures.is_empty() || scan.failed > 0 {
         Verdict::Incomplete {
             failed: trace.failures.len(),
             points: trace.parameters.len(),
+            divergence_failed: scan.failed,
+            divergence_points: scan.points,
         }
     } else {
         Verdict::Stable
@@ -141,23 +173,28 @@ pub fn analyse(case: &Case) -> Result<FlutterAnalysis, Error> {
 pub fn execute(problem: &FlutterProblem) -> Result<FlutterAnalysis, AnalysisError> {
     let s = &problem.settings;
     let solver = problem.root_solver()?;
-    let trace = trace(&*solver, &problem.parameters(), &problem.start);
+    let natural = natural_modes_along(problem);
+    let trace = trace(&*solver, &problem.parameters(), &problem.start, &*natural);
     let mut warnings = s.warnings.clone();
-    let (flutter, verdict, found) = conclude(&trace, s.from, s.to, &|p| problem.describe(p));
-    warnings.extend(found);
-    warnings.extend(
-        flutter
-            .first()
-            .and_then(|f| problem.caveat(f.speed, f.frequency)),
-    );
-    let (divergence, failed) = divergence(
+    let singular = singular_point(&s.theory);
+    warnings.extend(singular.as_ref().map(|(_, warning)| warning.clone()));
+    let scan = divergence(
         &|p| problem.static_stiffness(p),
         s.from,
         s.to,
         s.sweep.points,
         &|p| problem.schedule.describe(p),
     );
-    warnings.extend(failed);
+    let (flutter, verdict, found) =
+        conclude(&trace, &scan, (s.from, s.to), &|p| problem.describe(p));
+    warnings.extend(found);
+    warnings.extend(
+        flutter
+            .first()
+            .and_then(|f| problem.caveat(f.speed, f.frequency)),
+    );
+    warnings.extend(scan.warning);
+    let divergence = scan.found;
     Ok(FlutterAnalysis {
         method: s.method,
         variable: s.sweep.variable,
@@ -167,23 +204,81 @@ pub fn execute(problem: &FlutterProblem) -> Result<FlutterAnalysis, AnalysisErro
         flutter,
         divergence,
         verdict,
+        singular: singular.map(|(point, _)| point),
         warnings,
     })
+}
+
+/// The structure's own modes at each sweep parameter, which a tracked root
+/// must still resemble to be shown as its mode: they change along a rotor
+/// speed sweep (solved by the p-type and modified k methods at each Ω) and
+/// are the starting modes everywhere else (the k method's parameter is 1/k).
+fn natural_modes_along<'p>(
+    problem: &'p FlutterProblem,
+) -> Box<dyn Fn(f64) -> Option<StartModes> + 'p> {
+    let at = |p: f64| {
+        let s = problem.structure(&problem.schedule.at(p));
+        natural_modes(&s)
+            .ok()
+            .map(|m| StartModes::from_modes(&m, m.len()))
+    };
+    if problem.schedule.variable == SweepVariable::RotorSpeed && problem.solver != SolverKind::K {
+        Box::new(at)
+    } else {
+        let fixed = at(problem.settings.from);
+        Box::new(move |_| fixed.clone())
+    }
+}
+
+/// Loewy's resonance when the whole sweep sits on it (a fixed integer m
+/// with h = 0): the point in words, and the warning.
+fn singular_point(theory: &TheorySettings) -> Option<(String, String)> {
+    let TheorySettings::Loewy {
+        inflow_ratio,
+        frequency_ratio: Some(m),
+    } = *theory
+    else {
+        return None;
+    };
+    // h = 2πλR/(bQ) (eq. 2-10) is zero at every section exactly when λ is.
+    if inflow_ratio != 0.0 || !loewy::on_resonance(0.0, m) {
+        return None;
+    }
+    let point = format!("Loewy's resonance (m = {m}, h = 0)");
+    let warning = format!(
+        "the case sits on Loewy's resonance: analysis.frequency_ratio = {m} is an integer and analysis.inflow_ratio = 0 (h = 0), so W(k, 0, m) = 1/(e^(i2πm) − 1) is infinite at every k and C(k, h, m) becomes J1/(J1 + iJ0) for k > 0 and 0 at k = 0 (no steady circulatory lift, hence no divergence); the result holds only at this singular point, not for m or λ near it"
+    );
+    Some((point, warning))
+}
+
+/// What the divergence scan found, and what it could not solve.
+pub(crate) struct DivergenceScan {
+    /// Divergence points, in increasing order.
+    pub found: Vec<DivergencePoint>,
+    /// Scan points whose static stiffness could not be solved, of `points`.
+    pub failed: usize,
+    pub points: usize,
+    /// The first scan point, where the static stiffness already has a
+    /// negative eigenvalue there (divergence lies below the sweep).
+    pub divergent_at_start: Option<f64>,
+    /// The warning on the failed points, if any.
+    pub warning: Option<String>,
 }
 
 /// Static divergence: speeds where the static aeroelastic stiffness becomes
 /// singular, i.e. where a real root of the aeroelastic system crosses zero.
 /// The count of negative real eigenvalues of the static stiffness is scanned
 /// over the whole sweep and every increase is bisected to 1e-9 relative (two
-/// in one step are found one by one). Points whose solve fails are skipped;
-/// the warning on them (if any) is returned, `describe` naming a point.
+/// in one step are found one by one); a count above zero at the first point
+/// solved is a wing divergent already there. Points whose solve fails are
+/// skipped and counted, `describe` naming a point in their warning.
 pub(crate) fn divergence(
     static_stiffness: &(dyn Fn(f64) -> Result<Mat<f64>, AnalysisError> + Sync),
     from: f64,
     to: f64,
     points: usize,
     describe: &dyn Fn(f64) -> String,
-) -> (Vec<DivergencePoint>, Option<String>) {
+) -> DivergenceScan {
     let negatives = |u: f64| -> Result<usize, AnalysisError> {
         let s = static_stiffness(u)?;
         // With the eigenvectors: their residuals are what tells a solve that
@@ -203,16 +298,20 @@ pub(crate) fn divergence(
         .into_par_iter()
         .map(|u| (u, negatives(u)))
         .collect();
+    let scanned = scan.len();
     let mut out = Vec::new();
     let mut failed = Vec::new();
     let mut prev: Option<(f64, usize)> = None;
+    let mut divergent_at_start = None;
     for (u, count) in scan {
         match count {
             Ok(now) => {
-                if let Some((a, before)) = prev {
-                    if now > before {
+                match prev {
+                    Some((a, before)) if now > before => {
                         bisect_increases(&negatives, (a, before), (u, now), &mut out);
                     }
+                    None if now > 0 => divergent_at_start = Some(u),
+                    _ => {}
                 }
                 prev = Some((u, now));
             }
@@ -221,7 +320,13 @@ pub(crate) fn divergence(
     }
     let warning =
         failure_summary(&failed, points, describe).map(|w| format!("divergence scan: {w}"));
-    (out, warning)
+    DivergenceScan {
+        found: out,
+        failed: failed.len(),
+        points: scanned,
+        divergent_at_start,
+        warning,
+    }
 }
 
 /// Every increase of the negative-eigenvalue count between `a` and `b`,

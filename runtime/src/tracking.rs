@@ -41,6 +41,72 @@ pub const JUMP_WEIGHT: f64 = 1.0;
 /// A mode whose best root is that bad is better reported as lost.
 pub const MAX_COST: f64 = 1.0;
 
+/// Below this MAC with the structure's own mode at its sweep point, a
+/// tracked root whose frequency is also far above that mode's
+/// ([`DRIFT_FREQUENCY`]) is no longer the mode (see [`Identity::drifted`]).
+pub const DRIFT_MAC: f64 = 0.5;
+
+/// The factor above its own natural mode's frequency beyond which a tracked
+/// root with a MAC below [`DRIFT_MAC`] is another root.
+pub const DRIFT_FREQUENCY: f64 = 2.0;
+
+/// How a tracked root compares with its mode's natural mode at the same
+/// sweep point: the natural mode that continues the starting shape.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Identity {
+    /// MAC of the root's shape with that natural mode.
+    pub mac: f64,
+    /// The natural mode's frequency, rad/s.
+    pub own_frequency: f64,
+}
+
+impl Identity {
+    /// The natural mode among `shapes`/`frequencies` with the best MAC
+    /// against the starting shape `start`, compared with `root`; None
+    /// without natural modes.
+    pub fn of(
+        root: &Candidate,
+        start: &[c64],
+        shapes: &[Vec<c64>],
+        frequencies: &[f64],
+    ) -> Option<Identity> {
+        let own = (0..shapes.len().min(frequencies.len()))
+            .max_by(|&a, &b| mac(start, &shapes[a]).total_cmp(&mac(start, &shapes[b])))?;
+        Some(Identity {
+            mac: mac(&root.shape, &shapes[own]),
+            own_frequency: frequencies[own],
+        })
+    }
+
+    /// Whether a root of `frequency` has drifted off the mode: neither its
+    /// shape (MAC below [`DRIFT_MAC`]) nor its frequency (more than
+    /// [`DRIFT_FREQUENCY`] times the natural mode's) is the mode's any more.
+    /// Both must fail: a mode coalescing into flutter changes its shape, not
+    /// its frequency this far. Only a rise counts: a heavily damped mode
+    /// loses frequency and shape on its way to turning overdamped (ω → 0,
+    /// where it becomes a gap by itself), and the k method's required-damping
+    /// roots fall in frequency at large 1/k; a root far above the mode's
+    /// frequency is another mode's or an aerodynamic state's.
+    pub fn drifted(&self, frequency: f64) -> bool {
+        self.mac < DRIFT_MAC && frequency > DRIFT_FREQUENCY * self.own_frequency
+    }
+}
+
+/// Where a tracked mode's root has drifted off the mode ([`Identity::drifted`]):
+/// those points are shown as a gap.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Drift {
+    /// 1-based mode.
+    pub mode: usize,
+    /// Sweep points where the root has drifted.
+    pub points: usize,
+    /// The first such sweep parameter, the root's frequency there (rad/s)
+    /// and how it compares with the natural mode.
+    pub first: f64,
+    pub frequency: f64,
+    pub identity: Identity,
+}
+
 /// Modal assurance criterion |aᴴb|² / (aᴴa · bᴴb), in [0, 1].
 ///
 /// 0 when either vector is zero, the lengths differ or an entry is not finite.

@@ -285,6 +285,15 @@ pub fn loewy_resonance(k: f64, h: f64, m: f64) -> Option<f64> {
     Some(WakePhase::new(m).wake_denominator(kh).norm())
 }
 
+/// Whether `(h, m)` is Loewy's resonance at every reduced frequency: with
+/// `h = 0` and integer `m`, `W = 1/(e^{i2πm} − 1)` (eq. 2-10) is infinite
+/// for every k, so `C(k, 0, m) = J1/(J1 + iJ0)` at every `k > 0` and its
+/// `k → 0` limit is `h/(h + π) = 0`, while for `m` off the integer it is 1:
+/// a singular point, at which the answer differs from its neighbourhood's.
+pub fn on_resonance(h: f64, m: f64) -> bool {
+    h == 0.0 && m.is_finite() && frac_about_integer(m) == 0.0
+}
+
 /// Loewy's lift deficiency function `C(k, h, m)` (thesis eqs. 2-9, 2-10).
 ///
 /// * `h = +∞` (or `kh` so large that `e^{−kh}` underflows) gives `W = 0` and

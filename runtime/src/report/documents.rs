@@ -222,10 +222,46 @@ pub struct ModeRef {
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum VerdictEntry {
     Flutter,
-    UnstableAtStart { mode: usize, damping: f64, at: f64 },
+    UnstableAtStart {
+        mode: usize,
+        damping: f64,
+        at: f64,
+    },
+    DivergentAtStart {
+        at: f64,
+    },
     Stable,
-    Incomplete { failed_points: usize, points: usize },
-    Neutral { damping_scale: f64 },
+    Incomplete {
+        failed_points: usize,
+        points: usize,
+        /// Present when the divergence scan had failures.
+        #[serde(skip_serializing_if = "Option::is_none")]
+        divergence_failed_points: Option<usize>,
+        #[serde(skip_serializing_if = "Option::is_none")]
+        divergence_points: Option<usize>,
+    },
+    Neutral {
+        damping_scale: f64,
+    },
+}
+
+/// The verdict and, on a singular point of the theory, where it holds.
+#[derive(Serialize)]
+pub struct VerdictDocument {
+    #[serde(flatten)]
+    pub verdict: VerdictEntry,
+    /// The singular point the verdict holds at only (Loewy's resonance).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub holds_only_at: Option<String>,
+}
+
+/// Where a mode's root has drifted off the mode.
+#[derive(Serialize)]
+pub struct DriftEntry {
+    pub mode: usize,
+    pub points: usize,
+    /// The first sweep point of the drift, in the case's unit.
+    pub first: f64,
 }
 
 /// Where a mode has no root.
@@ -271,8 +307,11 @@ pub struct FlutterDocument<'a> {
     pub divergence: Vec<DivergenceEntry>,
     pub roots: Roots,
     pub modes: Vec<ModeRef>,
-    pub verdict: VerdictEntry,
+    pub verdict: VerdictDocument,
     pub gaps: Vec<GapEntry>,
+    /// Modes whose root drifted off the mode (shown as gaps), when any.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub drifts: Vec<DriftEntry>,
     pub eigen_solves: usize,
     /// The frequency iteration's work (p-k and modified k only).
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -337,19 +376,9 @@ impl<'a> FlutterDocument<'a> {
                     kind: b.kind,
                 })
                 .collect(),
-            verdict: match a.verdict {
-                Verdict::Flutter => VerdictEntry::Flutter,
-                Verdict::Stable => VerdictEntry::Stable,
-                Verdict::Incomplete { failed, points } => VerdictEntry::Incomplete {
-                    failed_points: failed,
-                    points,
-                },
-                Verdict::Neutral { damping_scale } => VerdictEntry::Neutral { damping_scale },
-                Verdict::UnstableAtStart { mode, damping } => VerdictEntry::UnstableAtStart {
-                    mode,
-                    damping,
-                    at: display_speed(v, a.from),
-                },
+            verdict: VerdictDocument {
+                verdict: verdict_entry(a),
+                holds_only_at: a.singular.clone(),
             },
             gaps: a
                 .trace
@@ -361,12 +390,51 @@ impl<'a> FlutterDocument<'a> {
                     first: display_speed(v, g.first),
                 })
                 .collect(),
+            drifts: a
+                .trace
+                .drifts
+                .iter()
+                .map(|d| DriftEntry {
+                    mode: d.mode,
+                    points: d.points,
+                    first: display_speed(v, d.first),
+                })
+                .collect(),
             eigen_solves: a.trace.solves,
             iteration: a.trace.work.map(IterationEntry::of),
             structural_damping: case.structural_damping,
             mode_damping: &case.mode_damping,
             warnings: &a.warnings,
         }
+    }
+}
+
+/// The JSON form of the analysis's verdict.
+fn verdict_entry(a: &FlutterAnalysis) -> VerdictEntry {
+    let v = a.variable;
+    match a.verdict {
+        Verdict::Flutter => VerdictEntry::Flutter,
+        Verdict::Stable => VerdictEntry::Stable,
+        Verdict::Incomplete {
+            failed,
+            points,
+            divergence_failed,
+            divergence_points,
+        } => VerdictEntry::Incomplete {
+            failed_points: failed,
+            points,
+            divergence_failed_points: (divergence_failed > 0).then_some(divergence_failed),
+            divergence_points: (divergence_failed > 0).then_some(divergence_points),
+        },
+        Verdict::Neutral { damping_scale } => VerdictEntry::Neutral { damping_scale },
+        Verdict::UnstableAtStart { mode, damping } => VerdictEntry::UnstableAtStart {
+            mode,
+            damping,
+            at: display_speed(v, a.from),
+        },
+        Verdict::DivergentAtStart { at } => VerdictEntry::DivergentAtStart {
+            at: display_speed(v, at),
+        },
     }
 }
 

@@ -24,8 +24,20 @@ pub fn display_speed(v: SweepVariable, speed: f64) -> f64 {
     }
 }
 
-/// One line: where the boundary is, or why there is none in the sweep.
+/// One line: where the boundary is, or why there is none in the sweep; on
+/// a singular point of the theory, that the verdict holds there only.
 pub fn summary(a: &FlutterAnalysis) -> String {
+    match &a.singular {
+        Some(point) => format!(
+            "{}; this holds only at {point}, not near it (see the warning)",
+            verdict_line(a)
+        ),
+        None => verdict_line(a),
+    }
+}
+
+/// The verdict in one line.
+fn verdict_line(a: &FlutterAnalysis) -> String {
     let (_, unit) = variable_label(a.variable);
     let (from, to) = (
         display_speed(a.variable, a.from),
@@ -34,6 +46,10 @@ pub fn summary(a: &FlutterAnalysis) -> String {
     match (&a.verdict, a.flutter.first()) {
         (Verdict::UnstableAtStart { mode, damping }, _) => format!(
             "Unstable already at {from:.2} {unit} (mode {mode}, g = {damping:.3}): the flutter boundary is below the sweep; lower sweep.from"
+        ),
+        (Verdict::DivergentAtStart { at }, _) => format!(
+            "Divergent already at {:.2} {unit}: the static aeroelastic stiffness has a negative eigenvalue there, so the divergence speed is below the sweep; lower sweep.from",
+            display_speed(a.variable, *at)
         ),
         (Verdict::Neutral { damping_scale }, _) => format!(
             "No flutter between {from:.2} and {to:.2} {unit}: the damping stays within round-off (|g| ≤ {damping_scale:.1e}{}), the structure is neutral without aerodynamic damping",
@@ -50,9 +66,24 @@ pub fn summary(a: &FlutterAnalysis) -> String {
             p.mode,
             p.kind.name()
         ),
-        (Verdict::Incomplete { failed, points }, _) => format!(
-            "No flutter found between {from:.2} and {to:.2} {unit}, but {failed} of {points} sweep points could not be solved (see the warnings): the sweep cannot show there is none"
-        ),
+        (
+            Verdict::Incomplete {
+                failed,
+                points,
+                divergence_failed,
+                divergence_points,
+            },
+            _,
+        ) => {
+            let what = match (*failed, *divergence_failed) {
+                (f, 0) => format!("{f} of {points} sweep points"),
+                (0, d) => format!("the static stiffness at {d} of {divergence_points} divergence-scan points"),
+                (f, d) => format!("{f} of {points} sweep points and the static stiffness at {d} of {divergence_points} divergence-scan points"),
+            };
+            format!(
+                "No flutter found between {from:.2} and {to:.2} {unit}, but {what} could not be solved (see the warnings): the sweep cannot show there is none"
+            )
+        }
         _ => format!("No flutter between {from:.2} and {to:.2} {unit}"),
     }
 }

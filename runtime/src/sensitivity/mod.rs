@@ -692,13 +692,14 @@ pub fn boundary_point(case: &Case, boundary: Boundary) -> Result<f64, Error> {
         }
         Boundary::Divergence => {
             let s = &problem.settings;
-            let (points, _) = flutter::divergence(
+            let points = flutter::divergence(
                 &|p| problem.static_stiffness(p),
                 s.from,
                 s.to,
                 s.sweep.points,
                 &|p| problem.schedule.describe(p),
-            );
+            )
+            .found;
             let first = points
                 .first()
                 .ok_or_else(|| AnalysisError("no divergence point in the sweep".into()))?;

@@ -132,6 +132,7 @@ pub struct FlutterPoint {
 }
 
 /// The structural modes to start tracking from: their kind and shape.
+#[derive(Clone)]
 pub struct StartModes {
     pub kinds: Vec<ModeKind>,
     pub shapes: Vec<Vec<c64>>,

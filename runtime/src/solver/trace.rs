@@ -6,7 +6,7 @@
 use super::{FlutterPoint, Root, RootSolver, StartModes, Work};
 use crate::error::AnalysisError;
 use crate::modes::ModeKind;
-use crate::tracking::{assign, Candidate, MAX_COST};
+use crate::tracking::{assign, Candidate, Drift, Identity, MAX_COST};
 
 /// One tracked mode along the sweep.
 #[derive(Clone, Debug)]
@@ -54,8 +54,10 @@ pub struct Trace {
     pub flutter: Vec<FlutterPoint>,
     /// Sweep points whose solve failed, with the reason; the sweep went on.
     pub failures: Vec<(f64, String)>,
-    /// Tracked modes with missing roots.
+    /// Tracked modes with missing roots (no root found).
     pub gaps: Vec<Gap>,
+    /// Tracked modes whose root drifted off the mode; shown as gaps too.
+    pub drifts: Vec<Drift>,
     /// Sweep intervals where the modes could not be followed because the
     /// budget of inserted points ran out: the tracking there is uncertain.
     pub unresolved: Vec<(f64, f64)>,
@@ -150,7 +152,14 @@ struct Bracket {
 /// first point without a cost cap, since a heavy fluid may move every root
 /// far from the bare structure's). Where a mode is lost or moves too far
 /// ([`POOR_MATCH`]), the interval is halved, up to [`MAX_HALVINGS`] times.
-pub fn trace(solver: &dyn RootSolver, parameters: &[f64], start: &StartModes) -> Trace {
+/// A root that has drifted off the structure's own mode at its point
+/// (`natural`, [`Identity::drifted`]) is still followed, but not shown.
+pub fn trace(
+    solver: &dyn RootSolver,
+    parameters: &[f64],
+    start: &StartModes,
+    natural: &dyn Fn(f64) -> Option<StartModes>,
+) -> Trace {
     use rayon::prelude::*;
     let n = start.shapes.len();
     let budget = 4 * parameters.len() + 64;
@@ -162,6 +171,7 @@ pub fn trace(solver: &dyn RootSolver, parameters: &[f64], start: &StartModes) ->
     let mut last: Vec<Option<Root>> = vec![None; n];
     let mut solved: Vec<f64> = Vec::with_capacity(parameters.len());
     let mut tracked: Vec<Vec<Option<Root>>> = vec![Vec::with_capacity(parameters.len()); n];
+    let mut drifted: Vec<Vec<Option<Drift>>> = vec![Vec::with_capacity(parameters.len()); n];
     let mut brackets = Vec::new();
     let mut unresolved = Vec::new();
     let mut inserted = 0;
@@ -195,6 +205,7 @@ pub fn trace(solver: &dyn RootSolver, parameters: &[f64], start: &StartModes) ->
                         pending.pop();
                         solved.push(q);
                         tracked.iter_mut().for_each(|t| t.push(None));
+                        drifted.iter_mut().for_each(|t| t.push(None));
                         continue;
                     }
                 };
@@ -232,8 +243,24 @@ pub fn trace(solver: &dyn RootSolver, parameters: &[f64], start: &StartModes) ->
                     }
                 }
                 pending.pop();
+                let own = natural(q);
                 for (j, a) in assignment.iter().enumerate() {
                     let root = a.map(|(k, _)| roots[k].clone());
+                    drifted[j].push(root.as_ref().zip(own.as_ref()).and_then(|(r, o)| {
+                        let id = Identity::of(
+                            &r.candidate(),
+                            &start.shapes[j],
+                            &o.shapes,
+                            &o.frequencies,
+                        )?;
+                        id.drifted(r.frequency).then_some(Drift {
+                            mode: j + 1,
+                            points: 1,
+                            first: q,
+                            frequency: r.frequency,
+                            identity: id,
+                        })
+                    }));
                     if let (Some(r), Some(l), Some(before)) = (&root, left, last[j].take()) {
                         if before.damping <= 0.0 && r.damping > 0.0 {
                             brackets.push(Bracket {
@@ -290,9 +317,20 @@ pub fn trace(solver: &dyn RootSolver, parameters: &[f64], start: &StartModes) ->
     }
     flutter.sort_by(|a, b| a.speed.total_cmp(&b.speed));
     let mut gaps = Vec::new();
+    let mut drifts = Vec::new();
     let mut branches = Vec::with_capacity(n);
-    for (j, roots) in tracked.into_iter().enumerate() {
+    for (j, (mut roots, drift)) in tracked.into_iter().zip(drifted).enumerate() {
         let missing: Vec<usize> = (0..roots.len()).filter(|&k| roots[k].is_none()).collect();
+        let off: Vec<usize> = (0..drift.len()).filter(|&k| drift[k].is_some()).collect();
+        if let Some(first) = off.first().and_then(|&k| drift[k].clone()) {
+            drifts.push(Drift {
+                points: off.len(),
+                ..first
+            });
+        }
+        for &k in &off {
+            roots[k] = None;
+        }
         if let Some(&k) = missing.first() {
             gaps.push(Gap {
                 mode: j + 1,
@@ -312,6 +350,7 @@ pub fn trace(solver: &dyn RootSolver, parameters: &[f64], start: &StartModes) ->
         flutter,
         failures,
         gaps,
+        drifts,
         unresolved,
         jumps,
         damping_scale,
@@ -428,7 +467,7 @@ mod tests {
             shapes: vec![vec![c64::new(1.0, 0.0)]],
             frequencies: vec![10.0],
         };
-        let t = trace(&Line, &[0.0, 1.0, 2.0, 2.5, 3.5, 4.0], &start);
+        let t = trace(&Line, &[0.0, 1.0, 2.0, 2.5, 3.5, 4.0], &start, &|_| None);
         assert_eq!(t.failures.len(), 1);
         assert_eq!(t.failures[0].0, 2.0);
         assert!(t.branches[0].roots[2].is_none() && t.branches[0].roots[3].is_some());
@@ -500,7 +539,7 @@ mod tests {
         });
         for step in [0.25, 1.0, 4.0] {
             let start = start_at(&solver, 0.0);
-            let t = trace(&solver, &grid(step, 10.0), &start);
+            let t = trace(&solver, &grid(step, 10.0), &start, &|_| None);
             for (k, &u) in t.parameters.iter().enumerate() {
                 let (a, b) = (&t.branches[0].roots[k], &t.branches[1].roots[k]);
                 let (a, b) = (a.as_ref().expect("mode 1"), b.as_ref().expect("mode 2"));
@@ -545,7 +584,7 @@ mod tests {
         } else {
             1
         };
-        let t = trace(&solver, &grid(0.1, 10.0), &start);
+        let t = trace(&solver, &grid(0.1, 10.0), &start, &|_| None);
         for (k, &u) in t.parameters.iter().enumerate() {
             let r = t.branches[lower].roots[k].as_ref().expect("lower branch");
             assert!((r.frequency - pair(u).0.sqrt()).abs() < 1e-9, "u {u}");
@@ -582,7 +621,7 @@ mod tests {
             roots
         });
         let start = start_at(&solver, 0.0);
-        let t = trace(&solver, &grid(1.0, 40.0), &start);
+        let t = trace(&solver, &grid(1.0, 40.0), &start, &|_| None);
         let at = |mode: usize, k: usize| t.branches[mode].roots[k].as_ref().expect("tracked");
         let after: Vec<usize> = (0..t.parameters.len())
             .filter(|&k| t.parameters[k] > 22.5)
@@ -624,7 +663,7 @@ mod tests {
             roots
         });
         let start = start_at(&solver, 1.0);
-        let t = trace(&solver, &grid(1.0, 19.0)[1..], &start);
+        let t = trace(&solver, &grid(1.0, 19.0)[1..], &start, &|_| None);
         let split = |k: usize| {
             let g = |m: usize| t.branches[m].roots[k].as_ref().expect("tracked").damping;
             g(0) - g(1)
@@ -649,7 +688,7 @@ mod tests {
             }
         });
         let start = start_at(&solver, 0.0);
-        let t = trace(&solver, &[0.0, 1.0, 2.0], &start);
+        let t = trace(&solver, &[0.0, 1.0, 2.0], &start, &|_| None);
         let at = |p: f64| {
             let k = t.parameters.iter().position(|&q| q == p).expect("solved");
             t.branches[0].roots[k].as_ref().map(|r| r.frequency)
@@ -669,7 +708,7 @@ mod tests {
     fn an_empty_sweep_has_empty_branches() {
         let solver = Given(|p| vec![root(p, 10.0, 0.0, &real(&[1.0]))]);
         let start = start_at(&solver, 0.0);
-        let t = trace(&solver, &[], &start);
+        let t = trace(&solver, &[], &start, &|_| None);
         assert_eq!(t.branches.len(), 1);
         assert!(t.branches[0].roots.is_empty() && t.flutter.is_empty());
     }
@@ -704,7 +743,7 @@ mod tests {
             });
             let start = start_at(&solver, 0.0);
             let params: Vec<f64> = (0..steps.len()).map(|k| k as f64).collect();
-            let t = trace(&solver, &params, &start);
+            let t = trace(&solver, &params, &start, &|_| None);
             for k in 0..t.parameters.len() {
                 let mut ids: Vec<u64> = t.branches.iter()
                     .filter_map(|b| b.roots[k].as_ref().and_then(|r| r.reduced_frequency))
