@@ -382,7 +382,8 @@ pub struct Flutter {
     flutter: Vec<Py<Point>>,
     #[pyo3(get)]
     divergence: Vec<Py<Point>>,
-    /// "flutter", "unstable_at_start", "stable", "incomplete" or "neutral".
+    /// "flutter", "unstable_at_start", "divergent_at_start", "stable",
+    /// "incomplete" or "neutral".
     #[pyo3(get)]
     verdict: String,
     #[pyo3(get)]
