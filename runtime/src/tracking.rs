@@ -338,6 +338,37 @@ mod tests {
         seen.windows(2).all(|w| w[0] != w[1])
     }
 
+    /// A root is another one only when both its shape (MAC < 0.5 with the
+    /// natural mode that continues the starting shape) and its frequency
+    /// (more than twice that mode's) say so; a coalescing or overdamping
+    /// mode, which loses one of them or falls in frequency, stays itself.
+    #[test]
+    fn drift_needs_both_shape_and_a_frequency_rise() {
+        let naturals = vec![real_shape(&[1.0, 0.0]), real_shape(&[0.0, 1.0])];
+        let frequencies = [10.0, 30.0];
+        let start = real_shape(&[1.0, 0.1]);
+        let id = |shape: &[f64]| {
+            Identity::of(
+                &cand(0.0, 0.0, real_shape(shape)),
+                &start,
+                &naturals,
+                &frequencies,
+            )
+            .expect("natural modes")
+        };
+        let own = id(&[1.0, 0.0]);
+        assert_eq!((own.mac, own.own_frequency), (1.0, 10.0));
+        assert!(!own.drifted(25.0), "same shape");
+        let mixed = id(&[1.0, 1.2]);
+        assert!(mixed.mac < DRIFT_MAC);
+        assert!(!mixed.drifted(15.0), "coalescing: the frequency stays near");
+        assert!(
+            !mixed.drifted(2.0),
+            "turning overdamped: the frequency falls"
+        );
+        assert!(mixed.drifted(25.0), "another root");
+    }
+
     #[test]
     fn mac_basics() {
         let a = vec![c(1.0, 2.0), c(-0.5, 0.25), c(3.0, 0.0)];

@@ -391,7 +391,7 @@ fn failed_solves_are_reported_and_the_run_goes_on() {
     }
     let a = run(&c, Method::WagnerP);
     assert!(
-        matches!(a.verdict, Verdict::Incomplete { failed, points } if failed == points),
+        matches!(a.verdict, Verdict::Incomplete { failed, points, .. } if failed == points),
         "{:?}",
         a.verdict
     );
