@@ -7,9 +7,10 @@ use crate::case::{Case, FlutterSettings, Method, SweepVariable, TheorySettings};
 use crate::error::{AnalysisError, Error};
 use crate::linalg;
 use crate::model::Model;
-use crate::modes::natural_modes;
 use crate::problem::{above_zero, linspace, FlutterProblem, SolverKind};
-use crate::solver::{trace, DivergencePoint, FlutterPoint, Plant, StartModes, Trace};
+use crate::solver::{trace, DivergencePoint, FlutterPoint, Plant, Trace};
+use crate::tracking::NaturalModes;
+use faer::c64;
 use faer::Mat;
 use rayon::prelude::*;
 
@@ -213,14 +214,22 @@ pub fn execute(problem: &FlutterProblem) -> Result<FlutterAnalysis, AnalysisErro
 /// must still resemble to be shown as its mode: they change along a rotor
 /// speed sweep (solved by the p-type and modified k methods at each Ω) and
 /// are the starting modes everywhere else (the k method's parameter is 1/k).
+/// They are solved on the problem's own coordinates (modal ones under
+/// `expansion.modes`), where the roots' shapes live.
 fn natural_modes_along<'p>(
     problem: &'p FlutterProblem,
-) -> Box<dyn Fn(f64) -> Option<StartModes> + 'p> {
+) -> Box<dyn Fn(f64) -> Option<NaturalModes> + 'p> {
     let at = |p: f64| {
         let s = problem.structure(&problem.schedule.at(p));
-        natural_modes(&s)
-            .ok()
-            .map(|m| StartModes::from_modes(&m, m.len()))
+        let (values, vectors) =
+            linalg::sym_generalized_eig(s.stiffness.as_ref(), s.mass.as_ref()).ok()?;
+        let n = values.len();
+        Some(NaturalModes {
+            shapes: (0..n)
+                .map(|i| (0..n).map(|r| c64::new(vectors[(r, i)], 0.0)).collect())
+                .collect(),
+            frequencies: values.iter().map(|&l| l.max(0.0).sqrt()).collect(),
+        })
     };
     if problem.schedule.variable == SweepVariable::RotorSpeed && problem.solver != SolverKind::K {
         Box::new(at)

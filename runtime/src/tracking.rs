@@ -50,6 +50,14 @@ pub const DRIFT_MAC: f64 = 0.5;
 /// root with a MAC below [`DRIFT_MAC`] is another root.
 pub const DRIFT_FREQUENCY: f64 = 2.0;
 
+/// The structure's own (natural) modes at one sweep point: shapes in the
+/// coordinates of the roots' shapes, frequencies in rad/s.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NaturalModes {
+    pub shapes: Vec<Vec<c64>>,
+    pub frequencies: Vec<f64>,
+}
+
 /// How a tracked root compares with its mode's natural mode at the same
 /// sweep point: the natural mode that continues the starting shape.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -61,15 +69,10 @@ pub struct Identity {
 }
 
 impl Identity {
-    /// The natural mode among `shapes`/`frequencies` with the best MAC
-    /// against the starting shape `start`, compared with `root`; None
-    /// without natural modes.
-    pub fn of(
-        root: &Candidate,
-        start: &[c64],
-        shapes: &[Vec<c64>],
-        frequencies: &[f64],
-    ) -> Option<Identity> {
+    /// The natural mode with the best MAC against the starting shape
+    /// `start`, compared with `root`; None without natural modes.
+    pub fn of(root: &Candidate, start: &[c64], natural: &NaturalModes) -> Option<Identity> {
+        let (shapes, frequencies) = (&natural.shapes, &natural.frequencies);
         let own = (0..shapes.len().min(frequencies.len()))
             .max_by(|&a, &b| mac(start, &shapes[a]).total_cmp(&mac(start, &shapes[b])))?;
         Some(Identity {
@@ -344,17 +347,14 @@ mod tests {
     /// mode, which loses one of them or falls in frequency, stays itself.
     #[test]
     fn drift_needs_both_shape_and_a_frequency_rise() {
-        let naturals = vec![real_shape(&[1.0, 0.0]), real_shape(&[0.0, 1.0])];
-        let frequencies = [10.0, 30.0];
+        let naturals = NaturalModes {
+            shapes: vec![real_shape(&[1.0, 0.0]), real_shape(&[0.0, 1.0])],
+            frequencies: vec![10.0, 30.0],
+        };
         let start = real_shape(&[1.0, 0.1]);
         let id = |shape: &[f64]| {
-            Identity::of(
-                &cand(0.0, 0.0, real_shape(shape)),
-                &start,
-                &naturals,
-                &frequencies,
-            )
-            .expect("natural modes")
+            Identity::of(&cand(0.0, 0.0, real_shape(shape)), &start, &naturals)
+                .expect("natural modes")
         };
         let own = id(&[1.0, 0.0]);
         assert_eq!((own.mac, own.own_frequency), (1.0, 10.0));

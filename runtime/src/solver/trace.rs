@@ -6,7 +6,7 @@
 use super::{FlutterPoint, Root, RootSolver, StartModes, Work};
 use crate::error::AnalysisError;
 use crate::modes::ModeKind;
-use crate::tracking::{assign, Candidate, Drift, Identity, MAX_COST};
+use crate::tracking::{assign, Candidate, Drift, Identity, NaturalModes, MAX_COST};
 
 /// One tracked mode along the sweep.
 #[derive(Clone, Debug)]
@@ -158,7 +158,7 @@ pub fn trace(
     solver: &dyn RootSolver,
     parameters: &[f64],
     start: &StartModes,
-    natural: &dyn Fn(f64) -> Option<StartModes>,
+    natural: &dyn Fn(f64) -> Option<NaturalModes>,
 ) -> Trace {
     use rayon::prelude::*;
     let n = start.shapes.len();
@@ -247,12 +247,7 @@ pub fn trace(
                 for (j, a) in assignment.iter().enumerate() {
                     let root = a.map(|(k, _)| roots[k].clone());
                     drifted[j].push(root.as_ref().zip(own.as_ref()).and_then(|(r, o)| {
-                        let id = Identity::of(
-                            &r.candidate(),
-                            &start.shapes[j],
-                            &o.shapes,
-                            &o.frequencies,
-                        )?;
+                        let id = Identity::of(&r.candidate(), &start.shapes[j], o)?;
                         id.drifted(r.frequency).then_some(Drift {
                             mode: j + 1,
                             points: 1,
