@@ -106,11 +106,16 @@ pub(crate) fn conclude(
         ));
     }
     for g in &trace.gaps {
+        let drifted = trace.drifts.iter().find(|d| d.mode == g.mode);
+        let lost = g.points - drifted.map_or(0, |d| d.points);
+        if lost == 0 {
+            continue;
+        }
         let kind = trace.branches[g.mode - 1].kind.name();
         warnings.push(format!(
             "mode {} ({kind}) has no oscillatory root at {} of {} sweep points (from {}: overdamped, or its iteration did not converge); it is shown as a gap there",
             g.mode,
-            g.points,
+            lost,
             trace.parameters.len(),
             describe(g.first)
         ));

@@ -391,7 +391,8 @@ fn failed_solves_are_reported_and_the_run_goes_on() {
     }
     let a = run(&c, Method::WagnerP);
     assert!(
-        matches!(a.verdict, Verdict::Incomplete { failed, points, .. } if failed == points),
+        // Divergence scales as 1/√ρ: at this density it is far below the sweep.
+        matches!(a.verdict, Verdict::DivergentAtStart { .. }),
         "{:?}",
         a.verdict
     );

@@ -54,7 +54,7 @@ pub struct Trace {
     pub flutter: Vec<FlutterPoint>,
     /// Sweep points whose solve failed, with the reason; the sweep went on.
     pub failures: Vec<(f64, String)>,
-    /// Tracked modes with missing roots (no root found).
+    /// Tracked modes with missing roots (drifted ones included).
     pub gaps: Vec<Gap>,
     /// Tracked modes whose root drifted off the mode; shown as gaps too.
     pub drifts: Vec<Drift>,
@@ -315,7 +315,6 @@ pub fn trace(
     let mut drifts = Vec::new();
     let mut branches = Vec::with_capacity(n);
     for (j, (mut roots, drift)) in tracked.into_iter().zip(drifted).enumerate() {
-        let missing: Vec<usize> = (0..roots.len()).filter(|&k| roots[k].is_none()).collect();
         let off: Vec<usize> = (0..drift.len()).filter(|&k| drift[k].is_some()).collect();
         if let Some(first) = off.first().and_then(|&k| drift[k].clone()) {
             drifts.push(Drift {
@@ -326,6 +325,7 @@ pub fn trace(
         for &k in &off {
             roots[k] = None;
         }
+        let missing: Vec<usize> = (0..roots.len()).filter(|&k| roots[k].is_none()).collect();
         if let Some(&k) = missing.first() {
             gaps.push(Gap {
                 mode: j + 1,
