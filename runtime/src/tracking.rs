@@ -41,6 +41,75 @@ pub const JUMP_WEIGHT: f64 = 1.0;
 /// A mode whose best root is that bad is better reported as lost.
 pub const MAX_COST: f64 = 1.0;
 
+/// Below this MAC with the structure's own mode at its sweep point, a
+/// tracked root whose frequency is also far above that mode's
+/// ([`DRIFT_FREQUENCY`]) is no longer the mode (see [`Identity::drifted`]).
+pub const DRIFT_MAC: f64 = 0.5;
+
+/// The factor above its own natural mode's frequency beyond which a tracked
+/// root with a MAC below [`DRIFT_MAC`] is another root.
+pub const DRIFT_FREQUENCY: f64 = 2.0;
+
+/// The structure's own (natural) modes at one sweep point: shapes in the
+/// coordinates of the roots' shapes, frequencies in rad/s.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NaturalModes {
+    pub shapes: Vec<Vec<c64>>,
+    pub frequencies: Vec<f64>,
+}
+
+/// How a tracked root compares with its mode's natural mode at the same
+/// sweep point: the natural mode that continues the starting shape.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Identity {
+    /// MAC of the root's shape with that natural mode.
+    pub mac: f64,
+    /// The natural mode's frequency, rad/s.
+    pub own_frequency: f64,
+}
+
+impl Identity {
+    /// The natural mode with the best MAC against the starting shape
+    /// `start`, compared with `root`; None without natural modes.
+    pub fn of(root: &Candidate, start: &[c64], natural: &NaturalModes) -> Option<Identity> {
+        let (shapes, frequencies) = (&natural.shapes, &natural.frequencies);
+        let own = (0..shapes.len().min(frequencies.len()))
+            .max_by(|&a, &b| mac(start, &shapes[a]).total_cmp(&mac(start, &shapes[b])))?;
+        Some(Identity {
+            mac: mac(&root.shape, &shapes[own]),
+            own_frequency: frequencies[own],
+        })
+    }
+
+    /// Whether a root of `frequency` has drifted off the mode: neither its
+    /// shape (MAC below [`DRIFT_MAC`]) nor its frequency (more than
+    /// [`DRIFT_FREQUENCY`] times the natural mode's) is the mode's any more.
+    /// Both must fail: a mode coalescing into flutter changes its shape, not
+    /// its frequency this far. Only a rise counts: a heavily damped mode
+    /// loses frequency and shape on its way to turning overdamped (ω → 0,
+    /// where it becomes a gap by itself), and the k method's required-damping
+    /// roots fall in frequency at large 1/k; a root far above the mode's
+    /// frequency is another mode's or an aerodynamic state's.
+    pub fn drifted(&self, frequency: f64) -> bool {
+        self.mac < DRIFT_MAC && frequency > DRIFT_FREQUENCY * self.own_frequency
+    }
+}
+
+/// Where a tracked mode's root has drifted off the mode ([`Identity::drifted`]):
+/// those points are shown as a gap.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Drift {
+    /// 1-based mode.
+    pub mode: usize,
+    /// Sweep points where the root has drifted.
+    pub points: usize,
+    /// The first such sweep parameter, the root's frequency there (rad/s)
+    /// and how it compares with the natural mode.
+    pub first: f64,
+    pub frequency: f64,
+    pub identity: Identity,
+}
+
 /// Modal assurance criterion |aᴴb|² / (aᴴa · bᴴb), in [0, 1].
 ///
 /// 0 when either vector is zero, the lengths differ or an entry is not finite.
@@ -270,6 +339,34 @@ mod tests {
         let mut seen: Vec<usize> = v.iter().flatten().copied().collect();
         seen.sort_unstable();
         seen.windows(2).all(|w| w[0] != w[1])
+    }
+
+    /// A root is another one only when both its shape (MAC < 0.5 with the
+    /// natural mode that continues the starting shape) and its frequency
+    /// (more than twice that mode's) say so; a coalescing or overdamping
+    /// mode, which loses one of them or falls in frequency, stays itself.
+    #[test]
+    fn drift_needs_both_shape_and_a_frequency_rise() {
+        let naturals = NaturalModes {
+            shapes: vec![real_shape(&[1.0, 0.0]), real_shape(&[0.0, 1.0])],
+            frequencies: vec![10.0, 30.0],
+        };
+        let start = real_shape(&[1.0, 0.1]);
+        let id = |shape: &[f64]| {
+            Identity::of(&cand(0.0, 0.0, real_shape(shape)), &start, &naturals)
+                .expect("natural modes")
+        };
+        let own = id(&[1.0, 0.0]);
+        assert_eq!((own.mac, own.own_frequency), (1.0, 10.0));
+        assert!(!own.drifted(25.0), "same shape");
+        let mixed = id(&[1.0, 1.2]);
+        assert!(mixed.mac < DRIFT_MAC);
+        assert!(!mixed.drifted(15.0), "coalescing: the frequency stays near");
+        assert!(
+            !mixed.drifted(2.0),
+            "turning overdamped: the frequency falls"
+        );
+        assert!(mixed.drifted(25.0), "another root");
     }
 
     #[test]
