@@ -150,10 +150,13 @@ mod tests {
             names,
             [
                 "couch-forward-flight.toml",
+                "couch-hover.toml",
                 "couch.toml",
                 "goland-rotating.toml",
                 "goland.toml",
+                "iea-15mw-rated.toml",
                 "iea-15mw.toml",
+                "nrel-5mw-rated.toml",
                 "nrel-5mw.toml"
             ],
             "the shipped cases are the ones found"

@@ -418,4 +418,43 @@ mod tests {
             }
         }
     }
+
+    /// The shipped structures' pencils against the double-double
+    /// reference: the six lowest eigenvalues (the tracked modes) to 1e-13 of
+    /// their own size, every one to 1e-11. The tridiagonal QR solve used
+    /// before (accurate to `ε λ_max`) had Goland's first mode 1.3e-12 off
+    /// (ω = 48.147816671395276 against 48.147816671426973).
+    #[test]
+    fn shipped_structures_match_the_double_double_reference() {
+        use crate::linalg::sym_generalized_eig;
+        use crate::linalg::test_util::{dd, dd_pencil_eigenvalues, Dd};
+        for name in ["goland.toml", "nrel-5mw.toml", "couch.toml"] {
+            let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("../cases")
+                .join(name);
+            let case = crate::case::load(&path, &[]).unwrap();
+            let s = Structure::assemble(&Integrator::new(&case.span), Basis::for_case(&case), 0.0);
+            let n = s.mass.nrows();
+            let rows = |a: &Mat<f64>| -> Vec<Vec<Dd>> {
+                (0..n)
+                    .map(|i| (0..n).map(|j| dd(0.5 * (a[(i, j)] + a[(j, i)]))).collect())
+                    .collect()
+            };
+            let exact = dd_pencil_eigenvalues(&rows(&s.stiffness), &rows(&s.mass));
+            let (vals, _) = sym_generalized_eig(s.stiffness.as_ref(), s.mass.as_ref()).unwrap();
+            let error: Vec<f64> = vals
+                .iter()
+                .zip(&exact)
+                .map(|(v, e)| ((v - e) / e).abs())
+                .collect();
+            let low = error[..6].iter().copied().fold(0.0, f64::max);
+            let worst = error.iter().copied().fold(0.0, f64::max);
+            eprintln!(
+                "{name}: worst relative eigenvalue error {worst:.1e}, λ_max/λ_min {:.1e}",
+                exact[n - 1] / exact[0]
+            );
+
+            assert!(low < 1e-13 && worst < 1e-11, "{name}: {low:e}, {worst:e}");
+        }
+    }
 }

@@ -164,9 +164,14 @@ fn no_flutter_below_the_boundary() {
     );
     let a = analyse(&case, Method::THEODORSEN_PK, None).unwrap();
     assert!(a.flutter.is_empty());
-    assert_eq!(
-        aeroflutter::report::flutter::summary(&a),
-        "No flutter between 50.00 and 120.00 m/s"
+    // The line says how far the sweep reached (the tracked modes' reduced
+    // frequency at its end) and which way to extend it.
+    let line = aeroflutter::report::flutter::summary(&a);
+    assert!(
+        line.starts_with(
+            "No flutter between 50.00 and 120.00 m/s: at its end the tracked modes reach k = "
+        ) && line.ends_with("to search on, raise sweep.to (k falls as it rises)"),
+        "{line}"
     );
 }
 

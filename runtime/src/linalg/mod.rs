@@ -27,7 +27,7 @@ mod generalized;
 mod solve;
 mod symmetric;
 #[cfg(test)]
-mod test_util;
+pub(crate) mod test_util;
 
 pub use balance::balance;
 pub use eigen::{eig_complex, eig_real};

@@ -310,90 +310,6 @@ mod tests {
         }
     }
 
-    /// faer's double-double (qd's `Quad`, ~31 digits) for reference solutions.
-    type Dd = faer::fx128;
-
-    fn dd(x: f64) -> Dd {
-        Dd::from_f64(x)
-    }
-
-    fn dd_sqrt(a: Dd) -> Dd {
-        if a.0 <= 0.0 {
-            return dd(0.0);
-        }
-        a.sqrt()
-    }
-
-    /// Eigenvalues of the pencil (K, M) in double-double: Cholesky, the
-    /// reduction to L⁻¹ K L⁻ᵀ, and cyclic Jacobi, all in ~32 digits.
-    fn dd_pencil_eigenvalues(k: &[Vec<Dd>], m: &[Vec<Dd>]) -> Vec<f64> {
-        let n = k.len();
-        let mut l = vec![vec![dd(0.0); n]; n];
-        for j in 0..n {
-            for i in j..n {
-                let mut s = m[i][j];
-                for (a, b) in l[i][..j].iter().zip(&l[j][..j]) {
-                    s -= *a * *b;
-                }
-                l[i][j] = if i == j { dd_sqrt(s) } else { s / l[j][j] };
-            }
-        }
-        let lower_solve = |x: &mut Vec<Vec<Dd>>| {
-            for (i, li) in l.iter().enumerate() {
-                let (done, rest) = x.split_at_mut(i);
-                for (col, v) in rest[0].iter_mut().enumerate() {
-                    let mut s = *v;
-                    for (lp, prev) in li.iter().zip(done.iter()) {
-                        s -= *lp * prev[col];
-                    }
-                    *v = s / li[i];
-                }
-            }
-        };
-        let mut x = k.to_vec();
-        lower_solve(&mut x);
-        let mut c: Vec<Vec<Dd>> = (0..n).map(|i| (0..n).map(|j| x[j][i]).collect()).collect();
-        lower_solve(&mut c);
-        for _ in 0..60 {
-            let mut rotated = false;
-            for p in 0..n {
-                for q in p + 1..n {
-                    let apq = (c[p][q] + c[q][p]) * dd(0.5);
-                    if apq.0.abs() <= 1e-34 * (c[p][p].0.abs() + c[q][q].0.abs()) {
-                        continue;
-                    }
-                    rotated = true;
-                    let theta = (c[q][q] - c[p][p]) / (dd(2.0) * apq);
-                    let (sign, at) = if theta.0 >= 0.0 {
-                        (1.0, theta)
-                    } else {
-                        (-1.0, -theta)
-                    };
-                    let t = dd(sign) / (at + dd_sqrt(at * at + dd(1.0)));
-                    let cs = dd(1.0) / dd_sqrt(t * t + dd(1.0));
-                    let sn = t * cs;
-                    for row in c.iter_mut() {
-                        let (a, b) = (row[p], row[q]);
-                        row[p] = cs * a - sn * b;
-                        row[q] = sn * a + cs * b;
-                    }
-                    let (top, bottom) = c.split_at_mut(q);
-                    for (a, b) in top[p].iter_mut().zip(bottom[0].iter_mut()) {
-                        let (x, y) = (*a, *b);
-                        *a = cs * x - sn * y;
-                        *b = sn * x + cs * y;
-                    }
-                }
-            }
-            if !rotated {
-                break;
-            }
-        }
-        let mut e: Vec<f64> = (0..n).map(|i| c[i][i].0 + c[i][i].1).collect();
-        e.sort_by(f64::total_cmp);
-        e
-    }
-
     fn gcd(a: u64, b: u64) -> u64 {
         if b == 0 {
             a
@@ -579,45 +495,6 @@ mod tests {
         let (_, m) = monomial_bar(10, 1);
         let m = Mat::<f64>::from_fn(10, 10, |i, j| m[i][j]);
         assert!(symmetric_rcond(m.as_ref()).unwrap() < 1e-12);
-    }
-
-    /// The shipped structures' pencils against the double-double
-    /// reference: the six lowest eigenvalues (the tracked modes) to 1e-13 of
-    /// their own size, every one to 1e-11. The tridiagonal QR solve used
-    /// before (accurate to `ε λ_max`) had Goland's first mode 1.3e-12 off
-    /// (ω = 48.147816671395276 against 48.147816671426973).
-    #[test]
-    fn shipped_structures_match_the_double_double_reference() {
-        use crate::basis::{Basis, Integrator};
-        use crate::structure::Structure;
-        for name in ["goland.toml", "nrel-5mw.toml", "couch.toml"] {
-            let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-                .join("../cases")
-                .join(name);
-            let case = crate::case::load(&path, &[]).unwrap();
-            let s = Structure::assemble(&Integrator::new(&case.span), Basis::for_case(&case), 0.0);
-            let n = s.mass.nrows();
-            let rows = |a: &Mat<f64>| -> Vec<Vec<Dd>> {
-                (0..n)
-                    .map(|i| (0..n).map(|j| dd(0.5 * (a[(i, j)] + a[(j, i)]))).collect())
-                    .collect()
-            };
-            let exact = dd_pencil_eigenvalues(&rows(&s.stiffness), &rows(&s.mass));
-            let (vals, _) = sym_generalized_eig(s.stiffness.as_ref(), s.mass.as_ref()).unwrap();
-            let error: Vec<f64> = vals
-                .iter()
-                .zip(&exact)
-                .map(|(v, e)| ((v - e) / e).abs())
-                .collect();
-            let low = error[..6].iter().copied().fold(0.0, f64::max);
-            let worst = error.iter().copied().fold(0.0, f64::max);
-            eprintln!(
-                "{name}: worst relative eigenvalue error {worst:.1e}, λ_max/λ_min {:.1e}",
-                exact[n - 1] / exact[0]
-            );
-
-            assert!(low < 1e-13 && worst < 1e-11, "{name}: {low:e}, {worst:e}");
-        }
     }
 
     #[test]

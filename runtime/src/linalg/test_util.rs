@@ -1,4 +1,5 @@
-//! Helpers shared by the tests of the linalg modules.
+//! Helpers shared by the tests of the linalg modules (and, for the
+//! double-double reference, of the structure).
 
 use super::*;
 use faer::{c64, Mat, MatRef};
@@ -133,4 +134,88 @@ pub(crate) fn badly_scaled<T: Scalar>(a: MatRef<'_, T>) -> Mat<T> {
         .map(|i| 10f64.powf(-6.0 + 12.0 * i as f64 / (n - 1) as f64))
         .collect();
     Mat::from_fn(n, n, |i, j| a[(i, j)].scaled(d[i] / d[j]))
+}
+
+/// faer's double-double (qd's `Quad`, ~31 digits) for reference solutions.
+pub(crate) type Dd = faer::fx128;
+
+pub(crate) fn dd(x: f64) -> Dd {
+    Dd::from_f64(x)
+}
+
+fn dd_sqrt(a: Dd) -> Dd {
+    if a.0 <= 0.0 {
+        return dd(0.0);
+    }
+    a.sqrt()
+}
+
+/// Eigenvalues of the pencil (K, M) in double-double: Cholesky, the
+/// reduction to L⁻¹ K L⁻ᵀ, and cyclic Jacobi, all in ~32 digits.
+pub(crate) fn dd_pencil_eigenvalues(k: &[Vec<Dd>], m: &[Vec<Dd>]) -> Vec<f64> {
+    let n = k.len();
+    let mut l = vec![vec![dd(0.0); n]; n];
+    for j in 0..n {
+        for i in j..n {
+            let mut s = m[i][j];
+            for (a, b) in l[i][..j].iter().zip(&l[j][..j]) {
+                s -= *a * *b;
+            }
+            l[i][j] = if i == j { dd_sqrt(s) } else { s / l[j][j] };
+        }
+    }
+    let lower_solve = |x: &mut Vec<Vec<Dd>>| {
+        for (i, li) in l.iter().enumerate() {
+            let (done, rest) = x.split_at_mut(i);
+            for (col, v) in rest[0].iter_mut().enumerate() {
+                let mut s = *v;
+                for (lp, prev) in li.iter().zip(done.iter()) {
+                    s -= *lp * prev[col];
+                }
+                *v = s / li[i];
+            }
+        }
+    };
+    let mut x = k.to_vec();
+    lower_solve(&mut x);
+    let mut c: Vec<Vec<Dd>> = (0..n).map(|i| (0..n).map(|j| x[j][i]).collect()).collect();
+    lower_solve(&mut c);
+    for _ in 0..60 {
+        let mut rotated = false;
+        for p in 0..n {
+            for q in p + 1..n {
+                let apq = (c[p][q] + c[q][p]) * dd(0.5);
+                if apq.0.abs() <= 1e-34 * (c[p][p].0.abs() + c[q][q].0.abs()) {
+                    continue;
+                }
+                rotated = true;
+                let theta = (c[q][q] - c[p][p]) / (dd(2.0) * apq);
+                let (sign, at) = if theta.0 >= 0.0 {
+                    (1.0, theta)
+                } else {
+                    (-1.0, -theta)
+                };
+                let t = dd(sign) / (at + dd_sqrt(at * at + dd(1.0)));
+                let cs = dd(1.0) / dd_sqrt(t * t + dd(1.0));
+                let sn = t * cs;
+                for row in c.iter_mut() {
+                    let (a, b) = (row[p], row[q]);
+                    row[p] = cs * a - sn * b;
+                    row[q] = sn * a + cs * b;
+                }
+                let (top, bottom) = c.split_at_mut(q);
+                for (a, b) in top[p].iter_mut().zip(bottom[0].iter_mut()) {
+                    let (x, y) = (*a, *b);
+                    *a = cs * x - sn * y;
+                    *b = sn * x + cs * y;
+                }
+            }
+        }
+        if !rotated {
+            break;
+        }
+    }
+    let mut e: Vec<f64> = (0..n).map(|i| c[i][i].0 + c[i][i].1).collect();
+    e.sort_by(f64::total_cmp);
+    e
 }
