@@ -20,6 +20,7 @@ use crate::modal::ModalBasis;
 use crate::model::Model;
 use crate::modes::natural_modes;
 use crate::operating::{rad_s_to_rpm, Operating};
+use crate::solver::fixed_points::EveryFixedPoint;
 use crate::solver::k_method::KMethod;
 use crate::solver::modified_k::modified_k;
 use crate::solver::p_method::PMethod;
@@ -237,6 +238,16 @@ impl<'a> FlutterProblem<'a> {
                 aero: aero.as_ref(),
                 reference_half_chord: self.reference_half_chord,
             }),
+            // Loewy's wake has several fixed points near resonance: every
+            // one is found, so that the answer does not depend on the path.
+            (SolverKind::ModifiedK, Theory::Harmonic(aero))
+                if self.settings.method == Method::LoewyK =>
+            {
+                Box::new(EveryFixedPoint::new(
+                    modified_k(self, aero.as_ref()),
+                    self.start.shapes.len() + 1,
+                ))
+            }
             (SolverKind::ModifiedK, Theory::Harmonic(aero)) => {
                 Box::new(modified_k(self, aero.as_ref()))
             }

@@ -135,7 +135,7 @@ impl Counters {
 }
 
 /// A point's eigenproblem as a function of ω.
-struct AtPoint<'p, 'a> {
+pub(super) struct AtPoint<'p, 'a> {
     point: &'p HarmonicPoint<'a>,
     roots_at: FrozenRoots,
     local: Option<LocalForm>,
@@ -207,7 +207,7 @@ impl Iterated<'_> {
 
     /// `f` applied to the problem at a sweep point; the roots it returns
     /// placed on the sweep.
-    fn at<T>(
+    pub(super) fn at<T>(
         &self,
         parameter: f64,
         f: impl FnOnce(&AtPoint) -> Result<T, AnalysisError>,
@@ -434,7 +434,7 @@ pub fn iterate(
 
 /// Whether two converged roots are one root: equal to well within what the
 /// iteration's tolerance leaves undecided.
-fn same_root(a: &Root, b: &Root, tolerance: f64) -> bool {
+pub(super) fn same_root(a: &Root, b: &Root, tolerance: f64) -> bool {
     let close = 1e3 * tolerance;
     let scale = a.frequency.abs().max(b.frequency.abs()).max(1e-12);
     (a.frequency - b.frequency).abs() <= close * scale

@@ -5,6 +5,8 @@
 //! does not know which theory built the system. [`trace`] (the executor)
 //! walks the sweep, tracks the modes and refines their crossings.
 
+mod branches;
+pub mod fixed_points;
 pub mod iteration;
 pub mod k_method;
 pub mod modified_k;
@@ -97,6 +99,13 @@ pub trait RootSolver: Sync {
     /// iterate only that one.
     fn root_of(&self, parameter: f64, target: &Candidate) -> Result<Option<Root>, AnalysisError> {
         Ok(continuation(target, &self.roots(parameter, None)?))
+    }
+    /// Where branches of fixed points appeared or vanished and where the
+    /// fixed-point condition jumped, for solvers that find every fixed point
+    /// ([`fixed_points`]).
+    /// `noise`: the damping change below which a crossing is round-off.
+    fn fixed_points(&self, _noise: f64) -> Option<fixed_points::FixedPointReport> {
+        None
     }
 }
 

@@ -3,6 +3,7 @@
 //! halves the step where a mode is lost or jumps, and refines every zero
 //! crossing of a mode's damping by the Illinois method well below the step.
 
+use super::fixed_points::FixedPointReport;
 use super::{FlutterPoint, Root, RootSolver, StartModes, Work};
 use crate::error::AnalysisError;
 use crate::modes::ModeKind;
@@ -69,6 +70,9 @@ pub struct Trace {
     pub solves: usize,
     /// What a frequency-iterated solver spent on them.
     pub work: Option<Work>,
+    /// Branches of fixed points appearing or vanishing, and jumps of the
+    /// fixed-point condition (solvers that find every fixed point).
+    pub fixed_points: Option<FixedPointReport>,
 }
 
 impl Trace {
@@ -265,30 +269,21 @@ pub fn trace(solver: &dyn RootSolver, parameters: &[f64], start: &StartModes) ->
         .filter(|g| g.is_finite())
         .fold(0.0, f64::max);
     let noise = DAMPING_NOISE.max(DAMPING_NOISE_RELATIVE * damping_scale);
-    let mut flutter = Vec::new();
-    let mut jumps = Vec::new();
+    // A solver that finds every fixed point gives the crossings of every
+    // branch of them, not only of the branches the tracked modes took.
+    let fixed_points = solver.fixed_points(noise);
+    let mut crossings: Vec<(usize, Root, [f64; 2])> = Vec::new();
+    if fixed_points.is_some() {
+        brackets.clear();
+    }
     for b in brackets {
         if b.b.1.damping - b.a.1.damping <= noise {
             continue;
         }
         let (root, ends, used) = refine(solver, (b.a.0, &b.a.1), (b.b.0, &b.b.1));
         solves += used;
-        if ends[1] - ends[0] > JUMP {
-            jumps.push(Jump {
-                mode: b.mode + 1,
-                parameter: root.speed,
-                damping: ends,
-            });
-        }
-        flutter.push(FlutterPoint {
-            speed: root.speed,
-            frequency: root.frequency,
-            mode: b.mode + 1,
-            kind: start.kinds[b.mode],
-            reduced_frequency: root.reduced_frequency,
-        });
+        crossings.push((b.mode, root, ends));
     }
-    flutter.sort_by(|a, b| a.speed.total_cmp(&b.speed));
     let mut gaps = Vec::new();
     let mut branches = Vec::with_capacity(n);
     for (j, roots) in tracked.into_iter().enumerate() {
@@ -306,6 +301,29 @@ pub fn trace(solver: &dyn RootSolver, parameters: &[f64], start: &StartModes) ->
             roots,
         });
     }
+    for c in fixed_points.iter().flat_map(|f| &f.crossings) {
+        solves += c.solves;
+        crossings.push((c.mode(&branches, &solved, start), c.root.clone(), c.ends));
+    }
+    let mut flutter = Vec::new();
+    let mut jumps = Vec::new();
+    for (mode, root, ends) in crossings {
+        if ends[1] - ends[0] > JUMP {
+            jumps.push(Jump {
+                mode: mode + 1,
+                parameter: root.speed,
+                damping: ends,
+            });
+        }
+        flutter.push(FlutterPoint {
+            speed: root.speed,
+            frequency: root.frequency,
+            mode: mode + 1,
+            kind: start.kinds[mode],
+            reduced_frequency: root.reduced_frequency,
+        });
+    }
+    flutter.sort_by(|a, b| a.speed.total_cmp(&b.speed));
     Trace {
         parameters: solved,
         branches,
@@ -318,6 +336,7 @@ pub fn trace(solver: &dyn RootSolver, parameters: &[f64], start: &StartModes) ->
         noise,
         solves,
         work: solver.work(),
+        fixed_points,
     }
 }
 
@@ -328,7 +347,7 @@ pub fn trace(solver: &dyn RootSolver, parameters: &[f64], start: &StartModes) ->
 /// (far apart where g jumps rather than crosses zero) and the number of
 /// solves spent. If a trial solve fails, the better end of the bracket is
 /// returned.
-fn refine(solver: &dyn RootSolver, a: (f64, &Root), b: (f64, &Root)) -> (Root, [f64; 2], usize) {
+pub(super) fn refine(solver: &dyn RootSolver, a: (f64, &Root), b: (f64, &Root)) -> (Root, [f64; 2], usize) {
     let (mut pa, mut ra) = (a.0, a.1.clone());
     let (mut pb, mut rb) = (b.0, b.1.clone());
     let (mut ga, mut gb) = (ra.damping, rb.damping);

@@ -1,0 +1,438 @@
+//! Every fixed point of the modified k method at a sweep point, found
+//! without a path (issue 23, item 3).
+//!
+//! The modified k method's condition at one point is ω_r(ω) = ω: the r-th
+//! root in frequency rank of eq. 4-24 with the aerodynamics evaluated at ω
+//! must have frequency ω. With Loewy's wake near resonance f_r(ω) = ω_r(ω) − ω
+//! has several zeros, and an iteration started from the previous point's
+//! root settles on one of them by its path, so on the grid. Here f_r is
+//! sampled for every rank at once (one full solve gives every rank) on a
+//! lattice of ω fixed in absolute terms, ω_i = 2^(i/[`STEPS_PER_OCTAVE`])
+//! rad/s, over the range where any rank can have a zero, and every sign
+//! change is closed by the Illinois method. The roots at a point are then a
+//! function of the point alone: not of the grid, the sweep's direction or a
+//! first guess. The tracker assigns them to the modes.
+//!
+//! A sign change that closes on a jump of ω_r instead of a zero (at h = 0
+//! Loewy's C(k, h, m) is singular at every integer m) is kept as a
+//! [`Discontinuity`]; the number of fixed points of each rank at each point
+//! is kept too, so that a branch appearing or vanishing between two points
+//! (two fixed points meeting and leaving the real line) is reported.
+
+use super::branches::{follow, BranchEnd, Crossing, Seen};
+use super::iteration::{FrequencyDependent, Iterated};
+use super::{continuation, Root, RootSolver, Work};
+use crate::error::AnalysisError;
+use crate::tracking::Candidate;
+use rayon::prelude::*;
+use std::sync::Mutex;
+
+/// Lattice points per doubling of ω: a step of 19 %. Two fixed points of one
+/// rank closer than a step (a fold about to close) are not seen.
+const STEPS_PER_OCTAVE: f64 = 4.0;
+
+/// The scan of a point ends below where every root lies this factor above ω,
+/// and above where every ranked root lies this factor below it: no rank can
+/// have a fixed point beyond.
+const CLEAR: f64 = 1.3;
+
+/// Lattice points solved at once in a scan.
+const BATCH: usize = 4;
+
+/// At most this many lattice points per scan (a guard: about 42 octaves).
+const MAX_SAMPLES: usize = 256;
+
+/// Relative width of a closed bracket at which a sign change whose |f| is
+/// still above [`JUMP_RESIDUAL`]·ω at both ends is a jump of ω_r, not a zero
+/// (a slope of ω_r above 100, where the aerodynamics are singular).
+const JUMP_WIDTH: f64 = 1e-6;
+
+/// See [`JUMP_WIDTH`].
+const JUMP_RESIDUAL: f64 = 1e-4;
+
+/// Relative width at which a bracket is closed whatever its residual.
+const CLOSED_WIDTH: f64 = 1e-12;
+
+/// Octaves below the anchor (the rotor speed) that the scan reaches at most:
+/// fixed points below an eighth of the rotor speed are quasi-static roots,
+/// which the divergence scan covers.
+const OCTAVES_BELOW: i64 = 3;
+
+/// Evaluations allowed to close one bracket.
+const MAX_CLOSING: usize = 40;
+
+/// The lattice frequency of index i, rad/s.
+fn lattice(i: i64) -> f64 {
+    (i as f64 / STEPS_PER_OCTAVE).exp2()
+}
+
+/// The index of the lattice point at or below ω.
+fn index_below(omega: f64) -> i64 {
+    (omega.log2() * STEPS_PER_OCTAVE).floor() as i64
+}
+
+/// The ranked roots at one ω: entry r is the r-th root in ascending
+/// frequency, `None` for an overdamped one (real roots count in pairs as one
+/// zero-frequency entry, so that ω_r(ω) stays continuous where a mode turns
+/// overdamped); ranks past the last root are missing.
+struct Sample {
+    omega: f64,
+    ranks: Vec<Option<Root>>,
+}
+
+impl Sample {
+    /// f_r = ω_r(ω) − ω, `None` where the rank is missing.
+    fn residual(&self, rank: usize) -> Option<f64> {
+        let entry = self.ranks.get(rank)?;
+        Some(entry.as_ref().map_or(0.0, |r| r.frequency) - self.omega)
+    }
+
+    /// Every root lies above ω by [`CLEAR`].
+    fn clear_below(&self) -> bool {
+        self.ranks
+            .iter()
+            .flatten()
+            .all(|r| r.frequency >= CLEAR * self.omega)
+    }
+
+    /// Every ranked root of the ranks sought lies below ω by [`CLEAR`].
+    fn clear_above(&self, ranks: usize) -> bool {
+        self.ranks
+            .iter()
+            .take(ranks)
+            .flatten()
+            .all(|r| r.frequency * CLEAR <= self.omega)
+    }
+}
+
+fn sample(
+    problem: &dyn FrequencyDependent,
+    parameter: f64,
+    omega: f64,
+) -> Result<Sample, AnalysisError> {
+    let all = problem.roots_at(parameter, omega)?;
+    let overdamped = all
+        .iter()
+        .filter(|r| r.frequency == 0.0)
+        .count()
+        .div_ceil(2);
+    let mut oscillatory: Vec<Root> = all
+        .into_iter()
+        .filter(|r| r.frequency > 0.0 && r.frequency.is_finite() && r.damping.is_finite())
+        .collect();
+    oscillatory.sort_by(|a, b| a.frequency.total_cmp(&b.frequency));
+    let ranks = std::iter::repeat_n(None, overdamped)
+        .chain(oscillatory.into_iter().map(Some))
+        .collect();
+    Ok(Sample { omega, ranks })
+}
+
+/// The lattice samples from index `from` on in steps of `step` (±1), solved
+/// [`BATCH`] at a time, up to and including the first that `done` accepts.
+fn walk(
+    problem: &dyn FrequencyDependent,
+    parameter: f64,
+    from: i64,
+    step: i64,
+    floor: i64,
+    done: &(dyn Fn(&Sample) -> bool + Sync),
+) -> Result<Vec<Sample>, AnalysisError> {
+    let mut out = Vec::new();
+    let mut next = from;
+    while out.len() < MAX_SAMPLES {
+        let batch: Vec<i64> = (0..BATCH as i64)
+            .map(|k| next + step * k)
+            .take_while(|&i| i >= floor)
+            .collect();
+        if batch.is_empty() {
+            break;
+        }
+        next += step * batch.len() as i64;
+        let solved: Vec<Result<Sample, AnalysisError>> = batch
+            .par_iter()
+            .map(|&i| sample(problem, parameter, lattice(i)))
+            .collect();
+        for s in solved {
+            let s = s?;
+            let stop = done(&s);
+            out.push(s);
+            if stop {
+                return Ok(out);
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// A sign change of f_r across which ω_r jumps instead of passing through ω:
+/// a singularity of the aerodynamics in ω.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Discontinuity {
+    pub rank: usize,
+    /// ω of the jump, rad/s.
+    pub frequency: f64,
+    /// ω_r just below and just above it, rad/s (0 for an overdamped rank).
+    pub across: [f64; 2],
+}
+
+/// The fixed points at one point and the jumps found between them.
+#[derive(Default)]
+struct AtPoint {
+    roots: Vec<Root>,
+    discontinuities: Vec<Discontinuity>,
+}
+
+/// What closing one bracket of f_r gave.
+enum Closed {
+    Root(Root),
+    Jump(Discontinuity),
+    Nothing,
+}
+
+/// The Illinois method on f_r between two samples of opposite sign.
+fn close(
+    problem: &dyn FrequencyDependent,
+    parameter: f64,
+    rank: usize,
+    a: &Sample,
+    b: &Sample,
+    tolerance: f64,
+) -> Result<Closed, AnalysisError> {
+    let at = |s: &Sample| (s.omega, s.residual(rank).unwrap_or(f64::NAN));
+    let ((mut wa, mut fa), (mut wb, mut fb)) = (at(a), at(b));
+    let (mut ra, mut rb) = (a.ranks[rank].clone(), b.ranks[rank].clone());
+    let mut side = 0i8;
+    for _ in 0..MAX_CLOSING {
+        for (w, f, r) in [(wa, fa, &ra), (wb, fb, &rb)] {
+            if let Some(r) = r.as_ref().filter(|_| f.abs() <= tolerance * w) {
+                return Ok(Closed::Root(r.clone()));
+            }
+        }
+        let width = (wb - wa).abs() / wa.max(wb);
+        let jumps = width <= JUMP_WIDTH && fa.abs().min(fb.abs()) > JUMP_RESIDUAL * wa.max(wb);
+        if jumps || width <= CLOSED_WIDTH {
+            let frequency = |r: &Option<Root>| r.as_ref().map_or(0.0, |r| r.frequency);
+            return Ok(Closed::Jump(Discontinuity {
+                rank,
+                frequency: 0.5 * (wa + wb),
+                across: [frequency(&ra), frequency(&rb)],
+            }));
+        }
+        let mut w = wb - fb * (wb - wa) / (fb - fa);
+        if !(w > wa.min(wb) && w < wa.max(wb)) {
+            w = 0.5 * (wa + wb);
+        }
+        let s = sample(problem, parameter, w)?;
+        let Some(f) = s.residual(rank) else {
+            return Ok(Closed::Nothing);
+        };
+        let r = s.ranks[rank].clone();
+        if (f > 0.0) == (fa > 0.0) {
+            (wa, fa, ra) = (w, f, r);
+            if side == 1 {
+                fb *= 0.5;
+            }
+            side = 1;
+        } else {
+            (wb, fb, rb) = (w, f, r);
+            if side == -1 {
+                fa *= 0.5;
+            }
+            side = -1;
+        }
+    }
+    Ok(Closed::Nothing)
+}
+
+/// Every zero of f_r, r < `ranks`, between consecutive `samples`.
+fn close_all(
+    problem: &dyn FrequencyDependent,
+    parameter: f64,
+    samples: &[Sample],
+    ranks: usize,
+    tolerance: f64,
+) -> Result<AtPoint, AnalysisError> {
+    let mut brackets = Vec::new();
+    for rank in 0..ranks {
+        for (i, pair) in samples.windows(2).enumerate() {
+            if let (Some(fa), Some(fb)) = (pair[0].residual(rank), pair[1].residual(rank)) {
+                if (fa > 0.0) != (fb > 0.0) {
+                    brackets.push((rank, i));
+                }
+            }
+        }
+    }
+    let closed: Vec<Result<(usize, Closed), AnalysisError>> = brackets
+        .par_iter()
+        .map(|&(rank, i)| {
+            let c = close(problem, parameter, rank, &samples[i], &samples[i + 1], tolerance)?;
+            Ok((rank, c))
+        })
+        .collect();
+    let mut out = AtPoint::default();
+    for c in closed {
+        match c? {
+            (_, Closed::Root(r)) => {
+                if out
+                    .roots
+                    .iter()
+                    .all(|o| !super::iteration::same_root(o, &r, tolerance))
+                {
+                    out.roots.push(r);
+                }
+            }
+            (_, Closed::Jump(d)) => out.discontinuities.push(d),
+            (_, Closed::Nothing) => {}
+        }
+    }
+    Ok(out)
+}
+
+/// Every fixed point of ranks 0 .. `ranks` at a point: the lattice scanned
+/// down from `anchor` until every root is clear above ω, and up from it until
+/// every ranked root is clear below.
+fn every_fixed_point(
+    problem: &dyn FrequencyDependent,
+    parameter: f64,
+    anchor: f64,
+    ranks: usize,
+    tolerance: f64,
+) -> Result<AtPoint, AnalysisError> {
+    let i0 = index_below(anchor.max(1e-6));
+    let floor = i0 - OCTAVES_BELOW * STEPS_PER_OCTAVE as i64;
+    let mut samples = walk(problem, parameter, i0 - 1, -1, floor, &Sample::clear_below)?;
+    samples.reverse();
+    samples.extend(walk(problem, parameter, i0, 1, floor, &|s: &Sample| {
+        s.clear_above(ranks)
+    })?);
+    let out = close_all(problem, parameter, &samples, ranks, tolerance);
+    if std::env::var("AF_DEBUG").is_ok() {
+        let a = out.as_ref().unwrap();
+        eprintln!("DEBUG p={parameter:.4} samples={} [{:.3}..{:.3}] roots={} jumps={}", samples.len(), samples[0].omega, samples.last().unwrap().omega, a.roots.len(), a.discontinuities.len());
+    }
+    out
+}
+
+/// The fixed points of ranks 0 .. `ranks` in the lattice steps about ω: the
+/// same brackets, closed the same way, as [`every_fixed_point`] finds there.
+fn fixed_points_near(
+    problem: &dyn FrequencyDependent,
+    parameter: f64,
+    omega: f64,
+    ranks: usize,
+    tolerance: f64,
+) -> Result<AtPoint, AnalysisError> {
+    let i = index_below(omega.max(1e-6));
+    let samples: Vec<Sample> = (i - 2..=i + 3)
+        .into_par_iter()
+        .map(|i| sample(problem, parameter, lattice(i)))
+        .collect::<Result<_, _>>()?;
+    close_all(problem, parameter, &samples, ranks, tolerance)
+}
+
+/// A jump of ω_r at a sweep point.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PointDiscontinuity {
+    pub parameter: f64,
+    pub jump: Discontinuity,
+}
+
+/// What the fixed-point search saw over a sweep: where branches appear or
+/// vanish, their crossings of g = 0, and where ω_r jumps.
+#[derive(Clone, Debug, Default)]
+pub struct FixedPointReport {
+    pub ends: Vec<BranchEnd>,
+    pub crossings: Vec<Crossing>,
+    pub discontinuities: Vec<PointDiscontinuity>,
+}
+
+/// The modified k method by every fixed point of every rank
+/// ([`every_fixed_point`]) over a frequency-iterated problem.
+pub struct EveryFixedPoint<'a> {
+    pub problem: Iterated<'a>,
+    /// Ranks sought: the tracked modes and one more.
+    pub ranks: usize,
+    /// Per sweep point solved: its parameter, fixed points, jumps.
+    seen: Mutex<Vec<(f64, Vec<Root>, Vec<Discontinuity>)>>,
+}
+
+impl<'a> EveryFixedPoint<'a> {
+    pub fn new(problem: Iterated<'a>, ranks: usize) -> Self {
+        EveryFixedPoint {
+            problem,
+            ranks,
+            seen: Mutex::new(Vec::new()),
+        }
+    }
+}
+
+impl EveryFixedPoint<'_> {
+    /// Where the scan of a point starts: the rotor speed there (a blade's
+    /// lowest modes lie about 1/rev and above), else the lowest natural
+    /// frequency. A frequency of the point itself, so that the scan does not
+    /// depend on the sweep.
+    fn anchor(&self, parameter: f64) -> f64 {
+        let omega = self.problem.plant.operating(parameter).rotor_speed;
+        if omega > 0.0 {
+            omega
+        } else {
+            self.problem.plant.start().frequencies.first().copied().unwrap_or(1.0)
+        }
+    }
+}
+
+impl RootSolver for EveryFixedPoint<'_> {
+    fn roots(
+        &self,
+        parameter: f64,
+        _hint: Option<&[Option<Root>]>,
+    ) -> Result<Vec<Root>, AnalysisError> {
+        let tolerance = self.problem.settings.tolerance;
+        let found = self.problem.at(
+            parameter,
+            |p| every_fixed_point(p, parameter, self.anchor(parameter), self.ranks, tolerance),
+            |f| f.roots.as_mut_slice(),
+        )?;
+        self.seen.lock().expect("no solve panics").push((
+            parameter,
+            found.roots.clone(),
+            found.discontinuities,
+        ));
+        Ok(found.roots)
+    }
+
+    fn work(&self) -> Option<Work> {
+        self.problem.work()
+    }
+
+    fn root_of(&self, parameter: f64, target: &Candidate) -> Result<Option<Root>, AnalysisError> {
+        let tolerance = self.problem.settings.tolerance;
+        let near = self.problem.at(
+            parameter,
+            |p| fixed_points_near(p, parameter, target.frequency, self.ranks, tolerance),
+            |f| f.roots.as_mut_slice(),
+        )?;
+        Ok(continuation(target, &near.roots))
+    }
+
+    fn fixed_points(&self, noise: f64) -> Option<FixedPointReport> {
+        let seen = self.seen.lock().expect("no solve panics").clone();
+        let roots: Seen = seen.iter().map(|(p, r, _)| (*p, r.clone())).collect();
+        let (ends, crossings) = follow(self, roots, noise);
+        let mut discontinuities: Vec<PointDiscontinuity> = seen
+            .into_iter()
+            .flat_map(|(parameter, _, jumps)| {
+                jumps
+                    .into_iter()
+                    .map(move |jump| PointDiscontinuity { parameter, jump })
+            })
+            .collect();
+        discontinuities.sort_by(|a, b| a.parameter.total_cmp(&b.parameter));
+        discontinuities.dedup();
+        Some(FixedPointReport {
+            ends,
+            crossings,
+            discontinuities,
+        })
+    }
+}
