@@ -135,3 +135,58 @@ impl MotionDeficiency {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The quasi-steady lift deficiency of momentum theory on one annulus of a
+    /// hovering rotor: with the thrust of Q blades of chord c and lift slope
+    /// 2π, dT = Q ½ρ(Ωr)² c 2π (θ − v/(Ωr)) dr, equal to the momentum
+    /// balance dT = 4πρ r v² dr, the effective angle θ − v/(Ωr) changes by
+    /// C·dθ for a slow change dθ of pitch. Solved for v at θ ± dθ (the
+    /// quadratic's positive root) and differenced; returns C and the inflow
+    /// ratio λ = v/(ΩR) at θ.
+    fn momentum_deficiency(theta: f64, r: f64, radius: f64, chord: f64, blades: u32) -> (f64, f64) {
+        let omega = 20.0;
+        // Q ½ (Ωr)² c 2π (θ − v/(Ωr)) = 4π r v², per ρ dr: a v² + b v − c0 = 0.
+        let q = f64::from(blades);
+        let inflow = |theta: f64| {
+            let a = 4.0 * PI * r;
+            let b = q * PI * omega * r * chord;
+            let c0 = q * PI * (omega * r).powi(2) * chord * theta;
+            (-b + (b * b + 4.0 * a * c0).sqrt()) / (2.0 * a)
+        };
+        let d = 1e-6 * theta;
+        let dv = (inflow(theta + d) - inflow(theta - d)) / (2.0 * d);
+        (1.0 - dv / (omega * r), inflow(theta) / (omega * radius))
+    }
+
+    /// Loewy's static limit C(0, h, 0) = h/(h + π), the one the divergence
+    /// scan uses (docs/theory.md, "Loewy's wake at zero frequency"), against
+    /// momentum theory's quasi-steady deficiency at the same inflow: equal
+    /// (1e-8) once h is the spacing of a wake moving at the far wake's 2v,
+    /// so that at the disk's v Loewy's deficiency 1/C − 1 is twice momentum
+    /// theory's. Blades, chords, stations and pitches of rotors from the
+    /// Couch blade to NREL 5 MW.
+    #[test]
+    fn the_static_limit_is_momentum_theorys_deficiency_with_the_far_wake() {
+        for (radius, chord, blades) in [(4.0, 0.3, 4), (63.0, 3.5, 3), (10.0, 0.6, 2)] {
+            for share in [0.3, 0.75, 1.0] {
+                for theta in [0.01, 0.05, 0.15] {
+                    let r = share * radius;
+                    let (c_momentum, lambda) = momentum_deficiency(theta, r, radius, chord, blades);
+                    let loewy = |inflow_ratio: f64| {
+                        let h = Deficiency::wake_spacing(inflow_ratio, radius, 0.5 * chord, blades);
+                        super::loewy::loewy(0.0, h, 0.0).re
+                    };
+                    let far_wake = loewy(2.0 * lambda);
+                    assert!((far_wake - c_momentum).abs() < 1e-8, "{far_wake} vs {c_momentum}");
+                    let disk = loewy(lambda);
+                    let twice = 2.0 * (1.0 / c_momentum - 1.0);
+                    assert!(((1.0 / disk - 1.0) / twice - 1.0).abs() < 1e-7);
+                }
+            }
+        }
+    }
+}

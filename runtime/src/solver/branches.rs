@@ -13,7 +13,7 @@ use crate::tracking::mac;
 use crate::tracking::{match_roots, pair_cost, Candidate};
 
 /// Halvings of a sweep interval whose fixed points pair poorly.
-const MAX_HALVINGS: u32 = 2;
+const MAX_HALVINGS: u32 = 4;
 
 /// A fixed point where a branch begins or ends.
 #[derive(Clone, Debug, PartialEq)]

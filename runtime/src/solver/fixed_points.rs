@@ -305,12 +305,7 @@ fn every_fixed_point(
     samples.extend(walk(problem, parameter, i0, 1, floor, &|s: &Sample| {
         s.clear_above(ranks)
     })?);
-    let out = close_all(problem, parameter, &samples, ranks, tolerance);
-    if std::env::var("AF_DEBUG").is_ok() {
-        let a = out.as_ref().unwrap();
-        eprintln!("DEBUG p={parameter:.4} samples={} [{:.3}..{:.3}] roots={} jumps={}", samples.len(), samples[0].omega, samples.last().unwrap().omega, a.roots.len(), a.discontinuities.len());
-    }
-    out
+    close_all(problem, parameter, &samples, ranks, tolerance)
 }
 
 /// The fixed points of ranks 0 .. `ranks` in the lattice steps about ω: the

@@ -1,0 +1,48 @@
+//! The modified k method under Loewy's wake finds every fixed point of every
+//! rank at each sweep point and follows every branch of them (issue 23,
+//! item 3): its flutter points are the problem's, not the grid's.
+
+mod common;
+use aeroflutter::case::Method;
+use common::{analyse, load, rel};
+
+/// Flutter speeds (rad/s) and frequencies of NREL 5 MW under loewy-k at a
+/// physical hover inflow, with overrides.
+fn nrel_points(sets: &[&str]) -> Vec<(f64, f64)> {
+    let mut all = vec!["analysis.inflow_ratio=0.05"];
+    all.extend_from_slice(sets);
+    let a = analyse(&load("nrel-5mw.toml", &all), Method::LoewyK, None).expect("analysis runs");
+    a.flutter.iter().map(|f| (f.speed, f.frequency)).collect()
+}
+
+fn same(a: &[(f64, f64)], b: &[(f64, f64)], what: &str) {
+    assert_eq!(a.len(), b.len(), "{what}: {a:?} vs {b:?}");
+    for (x, y) in a.iter().zip(b) {
+        assert!(
+            rel(x.0, y.0).abs() < 1e-6 && rel(x.1, y.1).abs() < 1e-6,
+            "{what}: {a:?} vs {b:?}"
+        );
+    }
+}
+
+/// NREL 5 MW at λ = 0.05 (Loewy's wake near resonance, where the iteration
+/// from the previous point found flutter at 25.72 and a jump at 27.02 rpm
+/// that moved with the grid): the same flutter points (1e-6 relative) at
+/// 31, 61 and 121 sweep points, and on a sub-range of the sweep that starts
+/// elsewhere (a reversed sweep, sweep.from > sweep.to, is refused as input).
+#[test]
+fn nrel_loewy_flutter_points_do_not_move_with_the_grid() {
+    let coarse = nrel_points(&["sweep.points=31"]);
+    assert!(!coarse.is_empty(), "NREL 5 MW flutters under loewy-k at λ = 0.05");
+    for n in [61, 121] {
+        let points = format!("sweep.points={n}");
+        same(&coarse, &nrel_points(&[&points]), &points);
+    }
+    let inside: Vec<(f64, f64)> = coarse
+        .iter()
+        .copied()
+        .filter(|p| p.0 > aeroflutter::operating::rpm_to_rad_s(23.3))
+        .collect();
+    let sub = nrel_points(&["sweep.from=23.3", "sweep.to=31.7", "sweep.points=23"]);
+    same(&inside, &sub, "sub-range 23.3-31.7 rpm");
+}
