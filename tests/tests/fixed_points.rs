@@ -33,7 +33,10 @@ fn same(a: &[(f64, f64)], b: &[(f64, f64)], what: &str) {
 #[test]
 fn nrel_loewy_flutter_points_do_not_move_with_the_grid() {
     let coarse = nrel_points(&["sweep.points=31"]);
-    assert!(!coarse.is_empty(), "NREL 5 MW flutters under loewy-k at λ = 0.05");
+    assert!(
+        !coarse.is_empty(),
+        "NREL 5 MW flutters under loewy-k at λ = 0.05"
+    );
     for n in [61, 121] {
         let points = format!("sweep.points={n}");
         same(&coarse, &nrel_points(&[&points]), &points);

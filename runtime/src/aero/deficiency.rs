@@ -181,7 +181,10 @@ mod tests {
                         super::loewy::loewy(0.0, h, 0.0).re
                     };
                     let far_wake = loewy(2.0 * lambda);
-                    assert!((far_wake - c_momentum).abs() < 1e-8, "{far_wake} vs {c_momentum}");
+                    assert!(
+                        (far_wake - c_momentum).abs() < 1e-8,
+                        "{far_wake} vs {c_momentum}"
+                    );
                     let disk = loewy(lambda);
                     let twice = 2.0 * (1.0 / c_momentum - 1.0);
                     assert!(((1.0 / disk - 1.0) / twice - 1.0).abs() < 1e-7);

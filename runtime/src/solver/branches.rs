@@ -61,11 +61,7 @@ pub fn follow(
             continue;
         }
         let (root, ends, solves) = super::trace::refine(solver, (a.0, &a.1), (b.0, &b.1));
-        crossings.push(Crossing {
-            root,
-            ends,
-            solves,
-        });
+        crossings.push(Crossing { root, ends, solves });
     }
     crossings.sort_by(|a, b| a.root.speed.total_cmp(&b.root.speed));
     (ends, crossings)
@@ -83,7 +79,8 @@ fn pairs(
     ends: &mut Vec<BranchEnd>,
     brackets: &mut Vec<Bracket>,
 ) {
-    let candidates = |roots: &[Root]| -> Vec<Candidate> { roots.iter().map(Root::candidate).collect() };
+    let candidates =
+        |roots: &[Root]| -> Vec<Candidate> { roots.iter().map(Root::candidate).collect() };
     let (ca, cb) = (candidates(&a.1), candidates(&b.1));
     let forward = match_roots(&ca, &cb);
     let backward = match_roots(&cb, &ca);

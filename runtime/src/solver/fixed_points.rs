@@ -265,7 +265,14 @@ fn close_all(
     let closed: Vec<Result<(usize, Closed), AnalysisError>> = brackets
         .par_iter()
         .map(|&(rank, i)| {
-            let c = close(problem, parameter, rank, &samples[i], &samples[i + 1], tolerance)?;
+            let c = close(
+                problem,
+                parameter,
+                rank,
+                &samples[i],
+                &samples[i + 1],
+                tolerance,
+            )?;
             Ok((rank, c))
         })
         .collect();
@@ -341,6 +348,9 @@ pub struct FixedPointReport {
     pub discontinuities: Vec<PointDiscontinuity>,
 }
 
+/// A solved sweep point: its parameter, fixed points and jumps.
+type SeenPoint = (f64, Vec<Root>, Vec<Discontinuity>);
+
 /// The modified k method by every fixed point of every rank
 /// ([`every_fixed_point`]) over a frequency-iterated problem.
 pub struct EveryFixedPoint<'a> {
@@ -348,7 +358,7 @@ pub struct EveryFixedPoint<'a> {
     /// Ranks sought: the tracked modes and one more.
     pub ranks: usize,
     /// Per sweep point solved: its parameter, fixed points, jumps.
-    seen: Mutex<Vec<(f64, Vec<Root>, Vec<Discontinuity>)>>,
+    seen: Mutex<Vec<SeenPoint>>,
 }
 
 impl<'a> EveryFixedPoint<'a> {
@@ -371,7 +381,13 @@ impl EveryFixedPoint<'_> {
         if omega > 0.0 {
             omega
         } else {
-            self.problem.plant.start().frequencies.first().copied().unwrap_or(1.0)
+            self.problem
+                .plant
+                .start()
+                .frequencies
+                .first()
+                .copied()
+                .unwrap_or(1.0)
         }
     }
 }

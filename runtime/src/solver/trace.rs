@@ -347,7 +347,11 @@ pub fn trace(solver: &dyn RootSolver, parameters: &[f64], start: &StartModes) ->
 /// (far apart where g jumps rather than crosses zero) and the number of
 /// solves spent. If a trial solve fails, the better end of the bracket is
 /// returned.
-pub(super) fn refine(solver: &dyn RootSolver, a: (f64, &Root), b: (f64, &Root)) -> (Root, [f64; 2], usize) {
+pub(super) fn refine(
+    solver: &dyn RootSolver,
+    a: (f64, &Root),
+    b: (f64, &Root),
+) -> (Root, [f64; 2], usize) {
     let (mut pa, mut ra) = (a.0, a.1.clone());
     let (mut pb, mut rb) = (b.0, b.1.clone());
     let (mut ga, mut gb) = (ra.damping, rb.damping);
