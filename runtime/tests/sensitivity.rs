@@ -374,12 +374,20 @@ fn nrel_loewy_k_with_inflow_matches_central_differences_and_scaling() {
 /// derivatives grow like 1/k but stay finite), so at m = 0.999
 /// (|e^{i2πm} − 1| = 0.006 at the flutter point, 268.4 rpm) the sensitivities
 /// hold and match central differences (the four largest and the air density,
-/// flutter and divergence). At m = 0.98 the first flutter point (325.5 rpm)
-/// is a jump of the damping across zero (the modified k iteration has two
-/// solutions there): not a smooth function of the properties, so the
-/// sensitivities are refused with the reason and the resonance, not printed.
+/// flutter and divergence).
+///
+/// At m = 0.98 the modified k iteration has two fixed points of rank 1 from
+/// about 243 rpm (at 260 rpm: ω = 48.68 rad/s, g = −1.12 and ω = 44.98 rad/s,
+/// g = +0.0034). The old warm-started iteration on this 10 rpm sweep stayed on
+/// the damped one and reported a jump of mode 4 at 325.5 rpm as the first
+/// flutter point; that answer depended on the sweep path — the same iteration
+/// on a 1 rpm sweep from 240 rpm follows the other fixed point and crosses
+/// g = 0 smoothly at 259.33 rpm. Every fixed point of every rank is now found
+/// at each point, so the first flutter point is that smooth crossing on either
+/// sweep (asserted equal to 1e-6), no jump, and its sensitivities are defined
+/// and match central differences.
 #[test]
-fn near_resonance_the_slopes_hold_and_a_jump_is_refused() {
+fn near_resonance_the_slopes_hold_on_every_fixed_point() {
     let c = shipped(
         "couch.toml",
         &[
@@ -393,29 +401,27 @@ fn near_resonance_the_slopes_hold_and_a_jump_is_refused() {
     assert!(s.divergence.is_some());
     scaling_laws(&s);
     check_some(&c, &s, &[Parameter::AirDensity], 4);
-    let c = shipped(
-        "couch.toml",
-        &[
-            "analysis.frequency_ratio=0.98",
-            "sweep.from=50.0",
-            "sweep.to=400.0",
-            "sweep.points=36",
-        ],
-    );
-    let a = aeroflutter::flutter::analyse(&c).expect("an analysis");
-    let first = a.flutter.first().expect("a flutter point");
-    assert!(a
-        .trace
-        .jumps
-        .iter()
-        .any(|j| j.mode == first.mode && j.parameter == first.speed));
-    let e = sensitivity::analyse(&c)
-        .expect_err("no sensitivities at a jump")
-        .to_string();
-    assert!(
-        e.contains("jumps") && e.contains("near resonance") && e.contains("not defined"),
-        "{e}"
-    );
+    let first = |from: &str, to: &str, points: &str| {
+        let c = shipped(
+            "couch.toml",
+            &["analysis.frequency_ratio=0.98", from, to, points],
+        );
+        let a = aeroflutter::flutter::analyse(&c).expect("an analysis");
+        let f = a.flutter.first().expect("a flutter point").clone();
+        assert!(
+            !a.trace.jumps.iter().any(|j| j.parameter == f.speed),
+            "a jump at the first flutter point"
+        );
+        (c, f)
+    };
+    let (c, coarse) = first("sweep.from=50.0", "sweep.to=400.0", "sweep.points=36");
+    let (_, dense) = first("sweep.from=240.0", "sweep.to=280.0", "sweep.points=41");
+    assert_eq!(coarse.mode, 1);
+    assert!((coarse.speed - dense.speed).abs() < 1e-6 * dense.speed);
+    let rpm = coarse.speed * 60.0 / std::f64::consts::TAU;
+    assert!(rpm > 250.0 && rpm < 270.0, "{rpm} rpm");
+    let s = sensitivity::analyse(&c).expect("the sensitivities at a smooth crossing");
+    check_some(&c, &s, &[Parameter::AirDensity], 2);
 }
 
 /// pitt-peters-p on the Goland wing (V_ref = U, the fixed wing's flow):
