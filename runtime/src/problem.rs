@@ -15,12 +15,13 @@ use crate::aero::finite_state::FiniteStateTheory;
 use crate::aero::strip::StripTheory;
 use crate::aero::transfer::TransferFunction;
 use crate::aero::{peters_2d, wagner, Theory};
-use crate::case::{FlutterSettings, Kind, SolverName, SweepVariable, TheorySettings};
+use crate::case::{FlutterSettings, Kind, SolverName, SweepVariable, TheoryName, TheorySettings};
 use crate::error::{AnalysisError, Error, InputError};
 use crate::modal::ModalBasis;
 use crate::model::Model;
 use crate::modes::natural_modes;
 use crate::operating::{rad_s_to_rpm, Operating};
+use crate::solver::fixed_points::EveryFixedPoint;
 use crate::solver::k_method::KMethod;
 use crate::solver::modified_k::modified_k;
 use crate::solver::p_method::PMethod;
@@ -267,6 +268,16 @@ impl<'a> FlutterProblem<'a> {
                 aero: aero.as_ref(),
                 reference_half_chord: self.reference_half_chord,
             }),
+            // Loewy's wake has several fixed points near resonance: every
+            // one is found, so that the answer does not depend on the path.
+            (SolverKind::ModifiedK, Theory::Harmonic(aero))
+                if self.settings.method.theory() == TheoryName::Loewy =>
+            {
+                Box::new(EveryFixedPoint::new(
+                    modified_k(self, aero.as_ref()),
+                    self.start.shapes.len() + 1,
+                ))
+            }
             (SolverKind::ModifiedK, Theory::Harmonic(aero)) => {
                 Box::new(modified_k(self, aero.as_ref()))
             }
