@@ -11,7 +11,7 @@ use common::{analyse, load, rel};
 fn nrel_points(sets: &[&str]) -> Vec<(f64, f64)> {
     let mut all = vec!["analysis.inflow_ratio=0.05"];
     all.extend_from_slice(sets);
-    let a = analyse(&load("nrel-5mw.toml", &all), Method::LoewyK, None).expect("analysis runs");
+    let a = analyse(&load("nrel-5mw.toml", &all), Method::LOEWY_K, None).expect("analysis runs");
     a.flutter.iter().map(|f| (f.speed, f.frequency)).collect()
 }
 
