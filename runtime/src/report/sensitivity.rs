@@ -375,6 +375,10 @@ impl<'a> SensitivityDocument<'a> {
     }
 }
 
+/// One property's row of the span plot: whether it shows (1/U)·dU/dθ
+/// (θ = 0 on every segment) and its bars, (from, to, value) per segment.
+type SpanRow = (Property, bool, Vec<(f64, f64, f64)>);
+
 /// The normalised sensitivity of each property along the span: one panel
 /// per property, one bar per segment over [from, to] (up: raises the
 /// flutter speed), in a self-contained SVG of `width` pixels.
@@ -398,7 +402,7 @@ pub fn span_svg(case: &Case, s: &SensitivityAnalysis, width: u32) -> String {
         s.method.name()
     );
     // Where θ = 0 on every segment, |θ|/U·dU/dθ is 0: show (1/U)·dU/dθ instead.
-    let rows: Vec<(Property, bool, Vec<(f64, f64, f64)>)> = Property::ALL
+    let rows: Vec<SpanRow> = Property::ALL
         .iter()
         .map(|property| {
             let zero = (0..span.segments.len()).all(|segment| {

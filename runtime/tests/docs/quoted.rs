@@ -187,7 +187,7 @@ fn at<'a>(v: &'a serde_json::Value, path: &str) -> Option<&'a serde_json::Value>
             let (key, want) = sel.split_once('=')?;
             return v.get(list)?.as_array()?.iter().find(|e| match &e[key] {
                 serde_json::Value::String(s) => s == want,
-                other => other.to_string() == want,
+                other => serde_json::from_str::<serde_json::Value>(want).is_ok_and(|w| w == *other),
             });
         }
         match k.parse::<usize>() {
