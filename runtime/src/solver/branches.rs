@@ -60,7 +60,7 @@ pub fn follow(
         if b.1.damping - a.1.damping <= noise {
             continue;
         }
-        let (root, ends, solves) = super::trace::refine(solver, (a.0, &a.1), (b.0, &b.1));
+        let (root, ends, solves) = super::refine::refine(solver, (a.0, &a.1), (b.0, &b.1));
         crossings.push(Crossing { root, ends, solves });
     }
     crossings.sort_by(|a, b| a.root.speed.total_cmp(&b.root.speed));

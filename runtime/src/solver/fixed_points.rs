@@ -20,7 +20,7 @@
 //! (two fixed points meeting and leaving the real line) is reported.
 
 use super::branches::{follow, BranchEnd, Crossing, Seen};
-use super::iteration::{FrequencyDependent, Iterated};
+use super::iteration::{overdamped_ranks, FrequencyDependent, Iterated};
 use super::{continuation, Root, RootSolver, Work};
 use crate::error::AnalysisError;
 use crate::tracking::Candidate;
@@ -111,11 +111,7 @@ fn sample(
     omega: f64,
 ) -> Result<Sample, AnalysisError> {
     let all = problem.roots_at(parameter, omega)?;
-    let overdamped = all
-        .iter()
-        .filter(|r| r.frequency == 0.0)
-        .count()
-        .div_ceil(2);
+    let overdamped = overdamped_ranks(&all);
     let mut oscillatory: Vec<Root> = all
         .into_iter()
         .filter(|r| r.frequency > 0.0 && r.frequency.is_finite() && r.damping.is_finite())

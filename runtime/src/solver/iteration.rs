@@ -624,6 +624,15 @@ enum Rank {
 /// an overdamped entry (ω_r = 0).
 type Ranked = Option<Option<Root>>;
 
+/// The ranks the real roots of a solve take: each overdamped pair (two
+/// real roots from one complex pair) counts as one zero-frequency rank.
+pub(super) fn overdamped_ranks(all: &[Root]) -> usize {
+    all.iter()
+        .filter(|r| r.frequency == 0.0)
+        .count()
+        .div_ceil(2)
+}
+
 /// The r-th root in ascending frequency at ω, where real roots count in
 /// pairs as one zero-frequency entry: a mode that turns overdamped (its
 /// complex pair meeting on the real axis and splitting into two real roots)
@@ -635,11 +644,7 @@ fn ranked(
     omega: f64,
 ) -> Result<Ranked, AnalysisError> {
     let all = problem.roots_at(parameter, omega)?;
-    let overdamped = all
-        .iter()
-        .filter(|r| r.frequency == 0.0)
-        .count()
-        .div_ceil(2);
+    let overdamped = overdamped_ranks(&all);
     if rank < overdamped {
         return Ok(Some(None));
     }

@@ -7,17 +7,20 @@
 
 mod branches;
 pub mod fixed_points;
+mod gaps;
 pub mod iteration;
 pub mod k_method;
 pub mod modified_k;
 pub mod newton;
 pub mod p_method;
 pub mod pk_method;
+mod refine;
 mod trace;
 
+pub use refine::REFINE_TOL;
 pub use trace::{
     trace, Branch, Gap, Jump, Trace, DAMPING_NOISE, DAMPING_NOISE_RELATIVE, MAX_HALVINGS,
-    POOR_MATCH, REFINE_TOL,
+    POOR_MATCH,
 };
 
 use crate::error::AnalysisError;

@@ -4,35 +4,12 @@
 //! crossing of a mode's damping by the Illinois method well below the step.
 
 use super::fixed_points::FixedPointReport;
+use super::gaps::branches;
+pub use super::gaps::{Branch, Gap};
+use super::refine::refine;
 use super::{FlutterPoint, Root, RootSolver, StartModes, Work};
 use crate::error::AnalysisError;
-use crate::modes::ModeKind;
 use crate::tracking::{assign, Candidate, Drift, Identity, NaturalModes, MAX_COST};
-
-/// One tracked mode along the sweep.
-#[derive(Clone, Debug)]
-pub struct Branch {
-    /// 1-based, in the order of the natural frequencies at the start of the sweep.
-    pub mode: usize,
-    pub kind: ModeKind,
-    /// For each sweep parameter, the mode's root (None where it was lost).
-    /// Shapes are not kept (memory stays O(points × modes)).
-    pub roots: Vec<Option<Root>>,
-}
-
-/// Where a tracked mode has no root.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Gap {
-    /// 1-based mode.
-    pub mode: usize,
-    /// Sweep points without a root.
-    pub points: usize,
-    /// The first such sweep parameter.
-    pub first: f64,
-    /// The runs of consecutive sweep points without a root: the first and
-    /// last parameter of each, in order.
-    pub intervals: Vec<(f64, f64)>,
-}
 
 /// A flutter point where a mode's damping jumps across zero: the iteration
 /// found two solutions on either side of a parameter closer than the
@@ -115,9 +92,6 @@ impl Trace {
         out
     }
 }
-
-/// Relative tolerance of refined crossings in the sweep parameter.
-pub const REFINE_TOL: f64 = 1e-7;
 
 /// A pairing costing more than this (see [`crate::tracking::pair_cost`]) is a
 /// step too coarse to trust: the interval is halved.
@@ -309,42 +283,7 @@ pub fn trace(
         solves += used;
         crossings.push((b.mode, root, ends));
     }
-    let mut gaps = Vec::new();
-    let mut drifts = Vec::new();
-    let mut branches = Vec::with_capacity(n);
-    for (j, (mut roots, drift)) in tracked.into_iter().zip(drifted).enumerate() {
-        let off: Vec<usize> = (0..drift.len()).filter(|&k| drift[k].is_some()).collect();
-        if let Some(first) = off.first().and_then(|&k| drift[k].clone()) {
-            drifts.push(Drift {
-                points: off.len(),
-                ..first
-            });
-        }
-        for &k in &off {
-            roots[k] = None;
-        }
-        let missing: Vec<usize> = (0..roots.len()).filter(|&k| roots[k].is_none()).collect();
-        if let Some(&k) = missing.first() {
-            let mut intervals: Vec<(f64, f64)> = Vec::new();
-            for (n, &i) in missing.iter().enumerate() {
-                match intervals.last_mut() {
-                    Some(run) if n > 0 && missing[n - 1] + 1 == i => run.1 = solved[i],
-                    _ => intervals.push((solved[i], solved[i])),
-                }
-            }
-            gaps.push(Gap {
-                mode: j + 1,
-                points: missing.len(),
-                first: solved[k],
-                intervals,
-            });
-        }
-        branches.push(Branch {
-            mode: j + 1,
-            kind: start.kinds[j],
-            roots,
-        });
-    }
+    let (branches, gaps, drifts) = branches(tracked, drifted, &solved, start);
     for c in fixed_points.iter().flat_map(|f| &f.crossings) {
         solves += c.solves;
         crossings.push((c.mode(&branches, &solved, start), c.root.clone(), c.ends));
@@ -385,83 +324,10 @@ pub fn trace(
     }
 }
 
-/// Illinois iteration on the damping of one tracked mode between a bracket
-/// (g(a) ≤ 0 < g(b): a neutral mode turning unstable counts too); each
-/// trial root is the continuation of the nearer end.
-/// Returns the refined root, the damping at the ends of the final bracket
-/// (far apart where g jumps rather than crosses zero) and the number of
-/// solves spent. If a trial solve fails, the better end of the bracket is
-/// returned.
-pub(super) fn refine(
-    solver: &dyn RootSolver,
-    a: (f64, &Root),
-    b: (f64, &Root),
-) -> (Root, [f64; 2], usize) {
-    let (mut pa, mut ra) = (a.0, a.1.clone());
-    let (mut pb, mut rb) = (b.0, b.1.clone());
-    let (mut ga, mut gb) = (ra.damping, rb.damping);
-    let mut side = 0i8;
-    let mut used = 0;
-    for _ in 0..80 {
-        if (pb - pa).abs() <= REFINE_TOL * pa.abs().max(pb.abs()) {
-            break;
-        }
-        let mut p = pb - gb * (pb - pa) / (gb - ga);
-        if !(p > pa.min(pb) && p < pa.max(pb)) {
-            p = 0.5 * (pa + pb);
-        }
-        let nearer = if (p - pa).abs() < (p - pb).abs() {
-            &ra
-        } else {
-            &rb
-        };
-        used += 1;
-        let Ok(Some(r)) = solver.root_of(p, &nearer.candidate()) else {
-            break;
-        };
-        let g = r.damping;
-        if g <= 0.0 {
-            pa = p;
-            ra = r;
-            ga = g;
-            if side == -1 {
-                gb *= 0.5;
-            }
-            side = -1;
-        } else {
-            pb = p;
-            rb = r;
-            gb = g;
-            if side == 1 {
-                ga *= 0.5;
-            }
-            side = 1;
-        }
-    }
-    // Interpolate the final bracket linearly in the damping.
-    let t = if (rb.damping - ra.damping).abs() > 0.0 {
-        -ra.damping / (rb.damping - ra.damping)
-    } else {
-        0.5
-    };
-    let lerp = |x: f64, y: f64| x + t * (y - x);
-    let root = Root {
-        speed: lerp(ra.speed, rb.speed),
-        frequency: lerp(ra.frequency, rb.frequency),
-        damping: 0.0,
-        sigma: ra.sigma.zip(rb.sigma).map(|(x, y)| lerp(x, y)),
-        reduced_frequency: ra
-            .reduced_frequency
-            .zip(rb.reduced_frequency)
-            .map(|(x, y)| lerp(x, y)),
-        shape: rb.shape.clone(),
-    };
-    (root, [ra.damping, rb.damping], used)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::modes::ModeKind;
     use faer::c64;
     use proptest::prelude::*;
 
