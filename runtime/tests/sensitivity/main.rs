@@ -10,9 +10,10 @@ mod limits;
 mod random;
 mod shipped;
 
-use aeroflutter::case::{self, Case, Override};
+use aeroflutter::case::{self, Case, Override, SweepVariable};
 use aeroflutter::sensitivity::{
-    self, central_difference, Boundary, Parameter, Property, SensitivityAnalysis, Slope,
+    self, boundary_point, central_difference, Boundary, Parameter, Property, SensitivityAnalysis,
+    Slope,
 };
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
@@ -35,13 +36,42 @@ const STEP: f64 = 1e-4;
 const TOLERANCE: f64 = 1e-4;
 const FLOOR: f64 = 1e-3;
 
+/// The case `c` swept only about its flutter point `at` (the sweep
+/// variable, SI), over [0.97, 1.02]·at in three points (none on it), where
+/// it must find the same flutter point to 1e-9: the point is refined to
+/// Re λ = 0 within 1e-13 whatever the sweep's step, so a central difference
+/// of two analyses of this case is one of the whole sweep's, each analysis
+/// solving 3 points instead of the sweep's (the ±1e-4 steps move the point
+/// by well under the bracket's 0.5 % below and 2 % above).
+fn about_flutter(c: &Case, at: f64) -> Case {
+    let mut narrow = c.clone();
+    let sweep = narrow.sweep.as_mut().expect("a sweep");
+    let unit = if sweep.variable == SweepVariable::RotorSpeed {
+        60.0 / std::f64::consts::TAU
+    } else {
+        1.0
+    };
+    sweep.from = 0.97 * at * unit;
+    sweep.to = 1.02 * at * unit;
+    sweep.points = 3;
+    let point = boundary_point(&narrow, Boundary::Flutter).expect("the narrowed sweep's point");
+    assert!(
+        (point - at).abs() <= 1e-9 * at,
+        "the narrowed sweep's flutter point {point} against the whole sweep's {at}"
+    );
+    narrow
+}
+
 /// Every sensitivity of a case against a central difference, of the
-/// flutter point and, where the sweep has one, of the divergence point;
+/// flutter point (two analyses of the case swept about it, [`about_flutter`])
+/// and, where the sweep has one, of the divergence point;
 /// θ = 0 is compared as (1/U)·dU/dθ.
 fn check_all(c: &Case) -> SensitivityAnalysis {
     let s = sensitivity::analyse(c).expect("the sensitivities");
+    let narrow = about_flutter(c, s.speed);
     for e in &s.flutter {
-        let fd = central_difference(c, e.parameter, STEP, Boundary::Flutter).expect("two analyses");
+        let fd = central_difference(&narrow, e.parameter, STEP, Boundary::Flutter)
+            .expect("two analyses");
         agree(e.parameter, e.value, s.speed, e.speed.central(), fd);
     }
     check_divergence(c, &s);
@@ -138,15 +168,17 @@ fn scaling_laws(s: &SensitivityAnalysis) {
 }
 
 /// The sensitivities of `parameters` (and the largest `top` others)
-/// against central differences, of the flutter and the divergence point.
+/// against central differences, of the flutter point (the case swept about
+/// it, [`about_flutter`]) and the divergence point.
 fn check_some(c: &Case, s: &SensitivityAnalysis, parameters: &[Parameter], top: usize) {
+    let narrow = about_flutter(c, s.speed);
     let chosen = s
         .flutter
         .iter()
         .enumerate()
         .filter(|(i, e)| *i < top || parameters.contains(&e.parameter));
     for (_, e) in chosen {
-        let fd = central_difference(c, e.parameter, STEP, Boundary::Flutter).unwrap();
+        let fd = central_difference(&narrow, e.parameter, STEP, Boundary::Flutter).unwrap();
         agree(e.parameter, e.value, s.speed, e.speed.central(), fd);
         if let (Some(u), Some(d)) = (s.divergence, e.divergence) {
             let fd = central_difference(c, e.parameter, STEP, Boundary::Divergence).unwrap();
