@@ -37,30 +37,33 @@ const TOLERANCE: f64 = 1e-4;
 const FLOOR: f64 = 1e-3;
 
 /// The case `c` swept only about its flutter point `at` (the sweep
-/// variable, SI), over [0.97, 1.02]·at in three points (none on it), if that
-/// sweep finds the same flutter point to 1e-9, else `c` itself. The point is
-/// refined to Re λ = 0 within 1e-13 whatever the sweep's step, so a central
-/// difference of two analyses of the narrowed case is one of the whole
-/// sweep's, each analysis solving 3 points instead of the sweep's (the ±1e-4
-/// steps move the point by well under the bracket's 0.5 % below and 2 %
-/// above). loewy-k on the NREL blade finds no point there (its branches
-/// follow a lattice of 8 points per octave, wider than the bracket): its
-/// tests narrow their sweeps themselves.
+/// variable, SI) in three points (none on it): over [0.97, 1.02]·at, or
+/// where that sweep does not find the same flutter point to 1e-9, over
+/// [0.9, 1.12]·at (loewy-k's branches follow a lattice of 8 points per
+/// octave, 9 % apart, wider than the first bracket); else `c` itself. The
+/// point is refined to Re λ = 0 within 1e-13 whatever the sweep's step, so a
+/// central difference of two analyses of the narrowed case is one of the
+/// whole sweep's, each analysis solving 3 points instead of the sweep's (the
+/// ±1e-4 steps move the point by well under the brackets' 0.5 % below and
+/// 1 % above).
 fn about_flutter(c: &Case, at: f64) -> Case {
-    let mut narrow = c.clone();
-    let sweep = narrow.sweep.as_mut().expect("a sweep");
-    let unit = if sweep.variable == SweepVariable::RotorSpeed {
-        60.0 / std::f64::consts::TAU
-    } else {
-        1.0
-    };
-    sweep.from = 0.97 * at * unit;
-    sweep.to = 1.02 * at * unit;
-    sweep.points = 3;
-    match boundary_point(&narrow, Boundary::Flutter) {
-        Ok(point) if (point - at).abs() <= 1e-9 * at => narrow,
-        _ => c.clone(),
+    for (below, above) in [(0.97, 1.02), (0.9, 1.12)] {
+        let mut narrow = c.clone();
+        let sweep = narrow.sweep.as_mut().expect("a sweep");
+        let unit = if sweep.variable == SweepVariable::RotorSpeed {
+            60.0 / std::f64::consts::TAU
+        } else {
+            1.0
+        };
+        sweep.from = below * at * unit;
+        sweep.to = above * at * unit;
+        sweep.points = 3;
+        match boundary_point(&narrow, Boundary::Flutter) {
+            Ok(point) if (point - at).abs() <= 1e-9 * at => return narrow,
+            _ => continue,
+        }
     }
+    c.clone()
 }
 
 /// Every sensitivity of a case against a central difference, of the
