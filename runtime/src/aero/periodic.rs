@@ -91,21 +91,32 @@ impl PeriodicSystem {
 
     /// Σ w(fₖ) Aₖ.
     fn combined(&self, weight: impl Fn(Azimuth) -> f64) -> Mat<f64> {
-        let n = self.order();
-        let weights: Vec<f64> = self.terms.iter().map(|(f, _)| weight(*f)).collect();
-        Mat::from_fn(n, n, |i, j| {
-            self.terms
-                .iter()
-                .zip(&weights)
-                .map(|((_, a), w)| w * a[(i, j)])
-                .sum()
-        })
+        let parts: Vec<(f64, &Mat<f64>)> =
+            self.terms.iter().map(|(f, a)| (weight(*f), a)).collect();
+        weighted_sum(&parts)
     }
 
     /// The order of the system.
     pub fn order(&self) -> usize {
         self.terms.first().map_or(0, |(_, a)| a.nrows())
     }
+}
+
+/// Σ cᵢ Xᵢ over matrices of one shape (at least one).
+pub fn weighted_sum(parts: &[(f64, &Mat<f64>)]) -> Mat<f64> {
+    let (n, m) = parts
+        .first()
+        .map_or((0, 0), |(_, a)| (a.nrows(), a.ncols()));
+    let mut out = Mat::<f64>::zeros(n, m);
+    for j in 0..m {
+        let column = out.col_as_slice_mut(j);
+        for (c, x) in parts {
+            for (o, v) in column.iter_mut().zip(x.col_as_slice(j)) {
+                *o += c * v;
+            }
+        }
+    }
+    out
 }
 
 /// The periodic system of a lifting-line theory's blade at `at` (its

@@ -8,7 +8,7 @@
 //! p = η, g = 2σ/|ω|; the solver does not know which theory built A(ψ).
 
 use super::{Plant, Root, RootSolver};
-use crate::aero::periodic::{blade_in_forward_flight, PeriodicSystem};
+use crate::aero::periodic::{blade_in_forward_flight, weighted_sum, PeriodicSystem};
 use crate::aero::StateSpaceAero;
 use crate::error::AnalysisError;
 use crate::linalg::{self, Eigen, LinalgError, Scalar};
@@ -19,28 +19,54 @@ use std::f64::consts::PI;
 /// steps h = T/steps, each by the fourth-order Magnus exponential with the
 /// two Gauss–Legendre nodes t± = t + (½ ± √3/6)h (eq. P-4):
 ///   Φ ← exp(½h(A₋ + A₊) + (√3/12)h²[A₊, A₋]) Φ.
-/// Exact for a constant A (the commutator vanishes).
+/// Exact for a constant A (the commutator vanishes). With A = Σ fₖ(ψ) Aₖ the
+/// commutator is Σ_{k<l} (fₖ(ψ₊)f_l(ψ₋) − f_l(ψ₊)fₖ(ψ₋)) [Aₖ, A_l], of the
+/// terms' commutators formed once; the steps' exponentials are independent
+/// and are formed in parallel, then multiplied in order.
 pub fn transition_matrix(system: &PeriodicSystem, steps: usize) -> Result<Mat<f64>, LinalgError> {
+    use rayon::prelude::*;
     let omega = system.rotor_speed;
     if !(omega > 0.0 && omega.is_finite()) || steps == 0 {
         return Err(LinalgError::NonFinite);
     }
-    let n = system.order();
     let h = 2.0 * PI / omega / steps as f64;
     let node = 3f64.sqrt() / 6.0;
     let weight = 3f64.sqrt() / 12.0 * h * h;
-    let mut phi = Mat::<f64>::identity(n, n);
-    for k in 0..steps {
+    let terms = &system.terms;
+    let pairs: Vec<(usize, usize, Mat<f64>)> = (0..terms.len())
+        .flat_map(|k| (k + 1..terms.len()).map(move |l| (k, l)))
+        .map(|(k, l)| {
+            let (a, b) = (&terms[k].1, &terms[l].1);
+            (k, l, a * b - b * a)
+        })
+        .collect();
+    let step = |k: usize| {
         let t = k as f64 * h;
-        let early = system.at(omega * (t + (0.5 - node) * h));
-        let late = system.at(omega * (t + (0.5 + node) * h));
-        let commutator = &late * &early - &early * &late;
-        let step = Mat::from_fn(n, n, |i, j| {
-            0.5 * h * (early[(i, j)] + late[(i, j)]) + weight * commutator[(i, j)]
-        });
-        phi = linalg::expm(step.as_ref())? * &phi;
-    }
-    Ok(phi)
+        let early: Vec<f64> = terms
+            .iter()
+            .map(|(f, _)| f.at(omega * (t + (0.5 - node) * h)))
+            .collect();
+        let late: Vec<f64> = terms
+            .iter()
+            .map(|(f, _)| f.at(omega * (t + (0.5 + node) * h)))
+            .collect();
+        let mut parts: Vec<(f64, &Mat<f64>)> = terms
+            .iter()
+            .enumerate()
+            .map(|(k, (_, a))| (0.5 * h * (early[k] + late[k]), a))
+            .collect();
+        parts.extend(
+            pairs
+                .iter()
+                .map(|(k, l, c)| (weight * (late[*k] * early[*l] - late[*l] * early[*k]), c)),
+        );
+        linalg::expm(weighted_sum(&parts).as_ref())
+    };
+    (0..steps)
+        .into_par_iter()
+        .map(step)
+        .try_reduce_with(|before, after| Ok(&after * &before))
+        .unwrap_or(Err(LinalgError::Dimension))
 }
 
 /// |⟨u, v⟩|² / (|u|²|v|²): how nearly two vectors are parallel.
