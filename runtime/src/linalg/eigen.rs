@@ -262,6 +262,39 @@ fn eig_complex_impl(a: MatRef<'_, c64>, balanced: bool) -> Result<Eigen, LinalgE
     finish_eigen(b.as_ref(), values, u, &scale)
 }
 
+/// The eigenvalues alone of a complex matrix, balanced first (see
+/// [`balance`]): those of [`eig_complex`] up to rounding, by the same
+/// Hessenberg QR without accumulating the vectors (about a third of the
+/// work). Without eigenvectors no residual checks them: a caller that needs
+/// the check solves again with them.
+pub fn eigenvalues_complex(a: MatRef<'_, c64>) -> Result<Vec<c64>, LinalgError> {
+    let (n, b, _) = prepared(a, true)?;
+    let mut s = faer::diag::Diag::<c64>::zeros(n);
+    let req = evd_scratch::<c64>(
+        n,
+        ComputeEigenvectors::No,
+        ComputeEigenvectors::No,
+        Par::Seq,
+        Default::default(),
+    );
+    let mut mem = MemBuffer::new(req);
+    evd_cplx(
+        b.as_ref(),
+        s.as_mut(),
+        None,
+        None,
+        Par::Seq,
+        MemStack::new(&mut mem),
+        Default::default(),
+    )
+    .map_err(|_| LinalgError::NoConvergence)?;
+    let values: Vec<c64> = (0..n).map(|i| s[i]).collect();
+    if !values.iter().all(|v| v.finite()) {
+        return Err(LinalgError::NonFinite);
+    }
+    Ok(values)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -343,6 +376,20 @@ mod tests {
         assert!(err_bal < 1e-12, "{err_bal}");
         assert!(err_unbal > 100.0 * err_bal);
         assert!(worst_residual(b.as_ref(), &bal) < 1e-14);
+    }
+
+    /// The values alone of a badly scaled matrix with known eigenvalues
+    /// (a unitary similarity of a triangular matrix, then D A D⁻¹) are
+    /// those of the full solve, each to 1e-12 of the known value.
+    #[test]
+    fn eigenvalues_alone_match_the_known_ones() {
+        let mut rng = Rng(13);
+        let (a, expected) = known_complex(&mut rng);
+        let b = badly_scaled(a.as_ref());
+        let alone = eigenvalues_complex(b.as_ref()).unwrap();
+        let full = eig_complex(b.as_ref()).unwrap();
+        assert!(worst_rel_error(&expected, &alone) < 1e-12);
+        assert!(worst_rel_error(&full.values, &alone) < 1e-12);
     }
 
     #[test]
