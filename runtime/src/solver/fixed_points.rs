@@ -21,7 +21,7 @@
 
 use super::branches::{follow, BranchEnd, Crossing, Seen};
 use super::iteration::{same_root, HarmonicPoint};
-use super::modified_k::{roots_at, values_at, SETTINGS};
+use super::modified_k::{roots_at, values_at, ModalPencil, SETTINGS};
 use super::{continuation, Plant, Root, RootSolver, Work};
 use crate::aero::HarmonicAero;
 use crate::error::AnalysisError;
@@ -39,7 +39,8 @@ const STEPS_PER_OCTAVE: f64 = 4.0;
 /// have a fixed point beyond.
 const CLEAR: f64 = 1.3;
 
-/// Lattice points solved at once in a scan.
+/// Lattice points solved at once in a scan, at most: one per thread, so
+/// that few are solved past the one that ends the walk (they are dropped).
 const BATCH: usize = 4;
 
 /// At most this many lattice points per scan (a guard: about 42 octaves).
@@ -123,6 +124,8 @@ struct Spent {
 /// The eigenproblem of one sweep point as a function of ω.
 struct PointProblem<'p> {
     point: HarmonicPoint<'p>,
+    /// The point's pencil in its natural modes, where they diagonalise it.
+    modal: Option<ModalPencil>,
     parameter: f64,
     spent: &'p Spent,
 }
@@ -131,7 +134,11 @@ impl PointProblem<'_> {
     /// The ranked values at ω.
     fn sample(&self, omega: f64) -> Result<Sample, AnalysisError> {
         self.spent.values.fetch_add(1, Ordering::Relaxed);
-        let mut ranks: Vec<f64> = values_at(&self.point, self.parameter, omega)?
+        let values = match &self.modal {
+            Some(modal) => modal.values_at(&self.point, self.parameter, omega)?,
+            None => values_at(&self.point, self.parameter, omega)?,
+        };
+        let mut ranks: Vec<f64> = values
             .into_iter()
             .filter(|&(frequency, damping)| oscillatory(frequency, damping))
             .map(|(frequency, _)| frequency)
@@ -154,7 +161,9 @@ impl PointProblem<'_> {
 }
 
 /// The lattice samples from index `from` on in steps of `step` (±1), solved
-/// [`BATCH`] at a time, up to and including the first that `done` accepts.
+/// [`BATCH`] (or one per thread, if fewer) at a time, up to and including
+/// the first that `done` accepts: the samples are those of the lattice
+/// whatever the batch, so the batch changes only the work.
 fn walk(
     problem: &PointProblem,
     from: i64,
@@ -164,8 +173,9 @@ fn walk(
 ) -> Result<Vec<Sample>, AnalysisError> {
     let mut out = Vec::new();
     let mut next = from;
+    let size = rayon::current_num_threads().clamp(1, BATCH) as i64;
     while out.len() < MAX_SAMPLES {
-        let batch: Vec<i64> = (0..BATCH as i64)
+        let batch: Vec<i64> = (0..size)
             .map(|k| next + step * k)
             .take_while(|&i| i >= floor)
             .collect();
@@ -448,6 +458,7 @@ impl EveryFixedPoint<'_> {
             hysteretic_damping: structure.hysteretic_damping(self.plant.structural_damping())?,
         };
         let mut out = f(&PointProblem {
+            modal: ModalPencil::new(&point),
             point,
             parameter,
             spent: &self.spent,
