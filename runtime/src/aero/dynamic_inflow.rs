@@ -22,7 +22,7 @@ use super::finite_state::{quasi_steady, quasi_steady_blocks, AddBlock, LoadModel
 use super::inflow::{self, Flow, InflowError, InflowModel};
 use super::state_space::{Homogeneity, UnitModel, UnitModels};
 use super::strip::blade_of;
-use super::{StateSpace, StateSpaceAero};
+use super::{NoDerivatives, StateSpace, StateSpaceAero, StateSpaceDerivatives};
 use crate::case::{InflowConvention, PetersHeStates, RotorOperating};
 use crate::error::AnalysisError;
 use crate::model::basis::Integrator;
@@ -38,6 +38,8 @@ use kernels::lifting_line::Block;
 use kernels::Scale;
 use std::f64::consts::PI;
 use std::sync::{Arc, OnceLock};
+
+mod derivative;
 
 /// Where the blade is and how fast the air is.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -397,6 +399,16 @@ impl StateSpaceAero for InflowTheory<'_> {
         match cached {
             Some(model) => Ok(model),
             None => self.assemble(structure, at),
+        }
+    }
+
+    /// In the blade-frame convention on a given λ (the derivatives of a
+    /// computed flow and of the actuator disk's flow along the speeds are
+    /// not carried).
+    fn derivatives(&self) -> Result<&dyn StateSpaceDerivatives, NoDerivatives> {
+        match (&self.flow, self.convention) {
+            (None, InflowConvention::BladeFrame) => Ok(self),
+            _ => Err(NoDerivatives),
         }
     }
 }

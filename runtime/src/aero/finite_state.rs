@@ -25,7 +25,7 @@
 
 use super::state_space::{Homogeneity, UnitModel, UnitModels};
 use super::strip::blade_of;
-use super::{StateSpace, StateSpaceAero};
+use super::{NoDerivatives, StateSpace, StateSpaceAero, StateSpaceDerivatives};
 use crate::case::RotorOperating;
 use crate::error::AnalysisError;
 use crate::model::basis::{Basis, Integrator};
@@ -39,6 +39,8 @@ use faer::Mat;
 use kernels::lifting_line::{Block, Inputs};
 use kernels::Scale;
 use std::sync::OnceLock;
+
+mod derivative;
 
 /// The section state equations E ẏ + (U/b) F y = c ẇ and the lag κᵀy.
 #[derive(Clone, Debug, PartialEq)]
@@ -446,6 +448,15 @@ impl StateSpaceAero for FiniteStateTheory<'_> {
             })
         })?;
         Ok(cached.unwrap_or_else(|| self.assemble(structure, at)))
+    }
+
+    /// On the thesis's U = Ωr + U∞ (the derivatives of a computed flow along
+    /// the speeds and the section properties are not carried).
+    fn derivatives(&self) -> Result<&dyn StateSpaceDerivatives, NoDerivatives> {
+        match self.flow {
+            None => Ok(self),
+            Some(_) => Err(NoDerivatives),
+        }
     }
 }
 

@@ -8,7 +8,12 @@
 //! state-space augmentation, [`StateSpaceAero`]. Both take the operating
 //! point, so each theory serves a wing (Ω = 0) and a rotor blade alike. A
 //! state-space theory's [`transfer`] function is a harmonic theory too.
-//! Solvers see only these traits, never the theory behind them.
+//! Solvers see only these traits, never the theory behind them. Each theory
+//! that can gives its own exact derivatives with respect to the inputs of
+//! the case ([`Parameter`]: a section property of a segment, ρ, the speeds,
+//! the aspect ratio) and, for the harmonic force, the frequency:
+//! [`HarmonicDerivatives`], [`StateSpaceDerivatives`]; the sensitivities
+//! see only these, and a theory without them refuses ([`NoDerivatives`]).
 
 pub mod deficiency;
 pub mod dynamic_inflow;
@@ -17,6 +22,7 @@ pub mod inflow;
 pub mod loewy;
 pub mod periodic;
 pub mod peters_2d;
+pub(crate) mod polar;
 pub mod quadrature;
 pub mod resonance;
 pub(crate) mod section_blocks;
@@ -30,6 +36,7 @@ pub use state_space::StateSpace;
 
 use crate::error::AnalysisError;
 use crate::model::operating::Operating;
+use crate::model::parameter::Parameter;
 use crate::model::structure::Structure;
 use faer::{c64, Mat};
 
@@ -56,12 +63,53 @@ pub trait HarmonicAero: Sync {
     fn with_wake_inflow(&self, _delta: f64) -> Option<Box<dyn HarmonicAero + '_>> {
         None
     }
+
+    /// The theory's derivatives, where it gives them.
+    fn derivatives(&self) -> Result<&dyn HarmonicDerivatives, NoDerivatives> {
+        Err(NoDerivatives)
+    }
 }
+
+/// What a derivative of the harmonic force is taken along.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Along {
+    /// An input of the case.
+    Parameter(Parameter),
+    /// The frequency ω of the motion.
+    Frequency,
+}
+
+/// The exact derivatives of a harmonic theory's force.
+pub trait HarmonicDerivatives: Sync {
+    /// ∂F/∂(along) at ω and an operating point, F of [`HarmonicAero::force`]
+    /// (zero for the structural properties, which move no load).
+    fn force_derivative(&self, omega: f64, at: &Operating, along: Along) -> Mat<c64>;
+}
+
+/// The exact derivatives of a state-space theory's model.
+pub trait StateSpaceDerivatives: Sync {
+    /// ∂(model)/∂(parameter) at an operating point, the aerodynamic blocks
+    /// alone: the structure's own M and K and its centrifugal ∂K/∂Ω are the
+    /// structure's (`Structure::derivative`, `Structure::rotor_speed_derivative`),
+    /// zero here.
+    fn derivative(&self, at: &Operating, parameter: Parameter) -> Result<StateSpace, AnalysisError>;
+}
+
+/// A theory's refusal to differentiate: it gives no derivatives (the
+/// default of [`HarmonicAero::derivatives`] and [`StateSpaceAero::derivatives`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("the aerodynamic theory gives no derivatives")]
+pub struct NoDerivatives;
 
 /// A time-domain theory: the state-space model of a structure at an
 /// operating point.
 pub trait StateSpaceAero: Sync {
     fn model(&self, structure: &Structure, at: &Operating) -> Result<StateSpace, AnalysisError>;
+
+    /// The theory's derivatives, where it gives them.
+    fn derivatives(&self) -> Result<&dyn StateSpaceDerivatives, NoDerivatives> {
+        Err(NoDerivatives)
+    }
 }
 
 /// A theory in the shape its solvers need.

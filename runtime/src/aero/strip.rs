@@ -16,7 +16,7 @@ use super::loewy::loewy_resonance;
 use super::resonance::NearResonance;
 use super::theodorsen::theodorsen;
 use super::wagner::lift_slope;
-use super::HarmonicAero;
+use super::{HarmonicAero, HarmonicDerivatives, NoDerivatives};
 use crate::aero::quadrature::{SpanQuadrature, DEFAULT_NODES};
 use crate::case::section::Section;
 use crate::case::RotorOperating;
@@ -29,6 +29,8 @@ use crate::model::operating::Operating;
 use crate::model::Model;
 use faer::{c64, Mat};
 use std::sync::OnceLock;
+
+mod derivative;
 
 /// Below this distance from resonance, |e^{kh + i2πm} − 1|, the returning
 /// wake amplifies the shed vorticity more than twofold and a warning is given.
@@ -43,6 +45,8 @@ pub struct StripTheory<'a> {
     model: &'a Model<'a>,
     deficiency: Deficiency,
     quadrature: OnceLock<SpanQuadrature>,
+    /// The segment of each quadrature node (for the derivatives).
+    node_segments: OnceLock<Vec<Option<usize>>>,
     /// The steady flow of `[operating]`, where it is computed: λ at each
     /// quadrature node, so h of eq. 2-10 is each station's own (in place of
     /// the deficiency's one `analysis.inflow_ratio`) and so is the local
@@ -56,6 +60,7 @@ impl<'a> StripTheory<'a> {
             model,
             deficiency,
             quadrature: OnceLock::new(),
+            node_segments: OnceLock::new(),
             flow: None,
         }
     }
@@ -184,6 +189,16 @@ impl HarmonicAero for StripTheory<'_> {
                 delta,
             }) as Box<dyn HarmonicAero>
         })
+    }
+
+    /// On the thesis's U = Ωr + U∞ and a given λ (the derivatives of a
+    /// computed flow along the speeds and the section properties are not
+    /// carried).
+    fn derivatives(&self) -> Result<&dyn HarmonicDerivatives, NoDerivatives> {
+        match self.flow {
+            None => Ok(self),
+            Some(_) => Err(NoDerivatives),
+        }
     }
 
     /// Loewy's C(k, h, m) near resonance at three-quarter radius.

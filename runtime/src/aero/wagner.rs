@@ -21,3 +21,25 @@ pub fn jones_states(aspect_ratio: Option<f64>) -> SectionStates {
         lift_slope: aspect_ratio.map_or(2.0 * PI, lift_slope),
     }
 }
+
+/// dC_Lα/dAR of eq. 2-15, C_Lα = 2πA/(√(A² + 4) + 2) (A√(1 + (2/A)²) = √(A² + 4)).
+pub fn lift_slope_derivative(aspect_ratio: f64) -> f64 {
+    let a = aspect_ratio;
+    let r = (a * a + 4.0).sqrt();
+    2.0 * PI * ((r + 2.0) - a * a / r) / (r + 2.0).powi(2)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{lift_slope, lift_slope_derivative};
+
+    /// The closed form against the slope of eq. 2-15 itself.
+    #[test]
+    fn lift_slope_derivative_is_the_slope_of_eq_2_15() {
+        for a in [1.0, 3.0, 6.667, 20.0] {
+            let h = 1e-5 * a;
+            let fd = (lift_slope(a + h) - lift_slope(a - h)) / (2.0 * h);
+            assert!((lift_slope_derivative(a) / fd - 1.0).abs() < 1e-8, "AR {a}");
+        }
+    }
+}

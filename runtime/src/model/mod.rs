@@ -5,6 +5,7 @@ pub mod basis;
 pub mod fan;
 pub mod modes;
 pub mod operating;
+pub mod parameter;
 pub mod structure;
 
 use crate::case::{BasisKind, Case, ExpansionMethod, Kind};

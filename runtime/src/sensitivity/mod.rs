@@ -3,7 +3,10 @@
 //! eigenvalue derivative at the refined flutter point ([`eigenvalue`]) with
 //! the matrix derivatives assembled exactly from the generated kernels
 //! ([`crate::model::structure::Structure::derivative`],
-//! the generated block derivatives, `aero::section_blocks`) — not from finite differences.
+//! and each theory's own, `aero::StateSpaceDerivatives`,
+//! `aero::HarmonicDerivatives`) — not from finite differences. The problem,
+//! its theory and its solver are the flutter analysis's own
+//! ([`FlutterProblem`]); no theory is named here.
 //!
 //! At a flutter point the flutter root λ(U, θ) of the p method has
 //! Re λ = 0; along Re λ(U_F(θ), θ) = 0,
@@ -19,22 +22,13 @@
 mod divergence;
 mod eigenvalue;
 mod hump;
-mod inflow;
 mod p_method;
-pub mod parameter;
 mod pk_method;
-mod scalar;
 
-pub use parameter::{Parameter, Property};
+pub use crate::model::parameter::{self, Parameter, Property};
 
-use crate::aero::deficiency::Deficiency;
-use crate::aero::dynamic_inflow::{InflowKind, InflowTheory};
-use crate::aero::finite_state::SectionStates;
-use crate::aero::{peters_2d, wagner};
-use crate::case::{
-    Case, FlutterSettings, Form, InflowConvention, Kind, Method, SolverName, SweepVariable,
-    TheoryName, TheorySettings,
-};
+use crate::aero::{NoDerivatives, Theory};
+use crate::case::{Case, FlutterSettings, InflowConvention, Method, SweepVariable};
 use crate::error::{AnalysisError, BoundaryKind, Error, InputError};
 use crate::flutter::problem::FlutterProblem;
 use crate::flutter::{self, FlutterAnalysis};
@@ -43,8 +37,7 @@ use crate::model::structure::Structure;
 use crate::model::Model;
 use crate::solver::{FlutterPoint, Plant};
 use faer::{c64, Mat};
-use inflow::Direction;
-use p_method::{Aero, Differentiator};
+use p_method::Differentiator;
 use pk_method::PkDifferentiator;
 
 /// dU_F/dθ: one number where the flutter point is a smooth function of θ,
@@ -145,9 +138,10 @@ pub const COINCIDENT: f64 = 1e-6;
 /// Runs the flutter analysis of a case and differentiates its flutter point.
 pub fn analyse(case: &Case) -> Result<SensitivityAnalysis, Error> {
     let settings = FlutterSettings::of(case)?;
-    let states = supported(case, &settings)?;
+    supported(case, &settings)?;
     let model = Model::new(case)?;
     let problem = FlutterProblem::new(&model, settings)?;
+    let method = Linearisation::new(&problem).map_err(|e| refused(case, problem.settings.method, e))?;
     let analysis = flutter::execute(&problem)?;
     let Some(first) = analysis.flutter.first().cloned() else {
         return Err(AnalysisError::NoFlutterToDifferentiate {
@@ -170,7 +164,6 @@ pub fn analyse(case: &Case) -> Result<SensitivityAnalysis, Error> {
         .into());
     }
     let parameters = Parameter::all(case);
-    let method = Linearisation::new(&problem, &states);
     let point = method.point(&first, &parameters)?;
     let own = &point.slopes;
     // Another crossing at the same point: the boundary is the lower branch on each side.
@@ -240,42 +233,16 @@ pub fn analyse(case: &Case) -> Result<SensitivityAnalysis, Error> {
     })
 }
 
-/// How a method's flutter point is linearised.
-enum Support {
-    /// The p method on finite-state section states.
-    StateSpace(SectionStates),
-    /// The p method on a dynamic-inflow model, with its steady inflow ratio λ.
-    Inflow(InflowKind, f64),
-    /// The p-k (or k) method with strip theory and its lift deficiency
-    /// (Theodorsen's, or Loewy's for loewy-k).
-    Harmonic(Deficiency),
-}
-
-/// What the sensitivities support: the finite-state theories (p method) on
-/// the full model, over any sweep variable (the blocks' derivatives along
-/// the speed field, [`scalar`]); the dynamic-inflow theories (p method)
-/// likewise ([`inflow`]); theodorsen-pk and theodorsen-k on wings and
-/// blades, and loewy-k (hover); no structural damping. Bad input otherwise.
-fn supported(case: &Case, settings: &FlutterSettings) -> Result<Support, InputError> {
+/// What the sensitivities support, before the analysis: the pairs of the
+/// method table's shorthands (each theory's validated solver), the frozen
+/// blade, the inflow as given in the blade-frame convention, the full model
+/// and no structural damping. Bad input otherwise. The theory itself gives
+/// its derivatives or refuses ([`Linearisation::new`], [`refused`]).
+fn supported(case: &Case, settings: &FlutterSettings) -> Result<(), InputError> {
     let refuse = |key: &str, why: String| InputError::new(&case.file, Some(key), None, why);
     let method = settings.method;
-    let form = method.theory().entry().form;
-    let differentiated = match method.solver() {
-        SolverName::P => true,
-        SolverName::K => true,
-        SolverName::Pk => method.theory() == TheoryName::Theodorsen,
-    };
-    if !differentiated || form == Form::StateSpace && method.solver() != SolverName::P {
-        let same = Method::shorthands()
-            .find(|m| m.theory() == method.theory())
-            .map_or("", Method::name);
-        return Err(refuse(
-            "analysis.solver",
-            format!(
-                "{} has no sensitivities yet; {same} has them, and the same flutter point",
-                method.name()
-            ),
-        ));
+    if !Method::shorthands().any(|m| m == method) {
+        return Err(refused(case, method, NoDerivatives));
     }
     if settings.forward_flight == crate::case::ForwardFlight::Floquet {
         return Err(refuse(
@@ -295,44 +262,6 @@ fn supported(case: &Case, settings: &FlutterSettings) -> Result<Support, InputEr
             "sensitivities carry the blade-frame flow's derivative along the speeds only: set analysis.inflow_convention = \"blade-frame\"".into(),
         ));
     }
-    let support = match settings.theory {
-        TheorySettings::Wagner { aspect_ratio } => {
-            Support::StateSpace(wagner::jones_states(aspect_ratio))
-        }
-        TheorySettings::Peters2d { states } => Support::StateSpace(
-            peters_2d::section_states(states)
-                .map_err(|m| refuse("analysis.states", m.to_string()))?,
-        ),
-        TheorySettings::PittPeters { inflow_ratio } => {
-            Support::Inflow(InflowKind::PittPeters, inflow_ratio)
-        }
-        TheorySettings::PetersHe {
-            states,
-            inflow_ratio,
-        } => Support::Inflow(InflowKind::PetersHe(states), inflow_ratio),
-        // The k method's flutter point (g = 0) is the p-k method's: both are
-        // the zero of the same harmonic flutter determinant.
-        TheorySettings::Theodorsen => Support::Harmonic(Deficiency::Theodorsen),
-        // The modified k method's g = 0 point is likewise that determinant's
-        // zero, with Loewy's C(k, h, m) in the strip loads.
-        TheorySettings::Loewy {
-            inflow_ratio,
-            frequency_ratio,
-        } => {
-            let Kind::Rotor { blades, .. } = case.kind else {
-                return Err(refuse(
-                    "analysis.method",
-                    "loewy-k applies to a rotor".into(),
-                ));
-            };
-            Support::Harmonic(Deficiency::Loewy {
-                inflow_ratio,
-                radius: case.span.tip,
-                blades,
-                frequency_ratio,
-            })
-        }
-    };
     if case.expansion.modes.is_some() {
         return Err(refuse(
             "expansion.modes",
@@ -351,7 +280,68 @@ fn supported(case: &Case, settings: &FlutterSettings) -> Result<Support, InputEr
             "sensitivities are implemented without structural damping (its modal form changes with every property); set it to 0".into(),
         ));
     }
-    Ok(support)
+    Ok(())
+}
+
+/// A method without sensitivities, in one sentence naming the shorthand of
+/// its theory that has them.
+fn refused(case: &Case, method: Method, _: NoDerivatives) -> InputError {
+    let same = Method::shorthands()
+        .find(|m| m.theory() == method.theory())
+        .map_or("", Method::name);
+    InputError::new(
+        &case.file,
+        Some("analysis.solver"),
+        None,
+        format!(
+            "{} has no sensitivities yet; {same} has them, and the same flutter point",
+            method.name()
+        ),
+    )
+}
+
+/// The structure's own derivative along a parameter: ∂M and ∂K of a
+/// structural section property (`Structure::derivative`), the centrifugal
+/// ∂K/∂Ω of the rotor speed (`Structure::rotor_speed_derivative`, eqs.
+/// 4-15..4-18); `None` where the structure does not depend on it.
+struct StructureDerivative {
+    /// ∂M, `None` where M does not move.
+    mass: Option<Mat<f64>>,
+    stiffness: Mat<f64>,
+}
+
+fn structure_derivative(
+    model: &Model,
+    rotor_speed: f64,
+    parameter: Parameter,
+) -> Option<StructureDerivative> {
+    let (integrator, basis) = (&model.integrator, model.basis);
+    match parameter {
+        Parameter::Section { segment, property } => {
+            let p = property.structural()?;
+            let d = Structure::derivative(integrator, basis, rotor_speed, segment, p);
+            Some(StructureDerivative {
+                mass: Some(d.mass),
+                stiffness: d.stiffness,
+            })
+        }
+        Parameter::RotorSpeed => Some(StructureDerivative {
+            mass: None,
+            stiffness: Structure::rotor_speed_derivative(integrator, basis, rotor_speed),
+        }),
+        Parameter::AirDensity | Parameter::ForwardSpeed | Parameter::AspectRatio => None,
+    }
+}
+
+/// The parameter the sweep variable is: Ω, or U∞ (a wing's airspeed is its
+/// U∞); the wind moves neither speed, only the BEM flow (which the
+/// sensitivities refuse: `operating.inflow`).
+fn sweep_parameter(variable: SweepVariable) -> Option<Parameter> {
+    match variable {
+        SweepVariable::RotorSpeed => Some(Parameter::RotorSpeed),
+        SweepVariable::Airspeed | SweepVariable::ForwardSpeed => Some(Parameter::ForwardSpeed),
+        SweepVariable::WindSpeed => None,
+    }
 }
 
 /// A refined flutter point with the slopes (dU_F/dθ, dω_F/dθ) of each parameter.
@@ -368,19 +358,19 @@ enum Linearisation<'p, 'a> {
 }
 
 impl<'p, 'a> Linearisation<'p, 'a> {
-    fn new(problem: &'p FlutterProblem<'a>, support: &'p Support) -> Self {
-        let p = |aero| Linearisation::P(Differentiator { problem, aero });
-        match support {
-            Support::StateSpace(states) => p(Aero::Sections(states)),
-            Support::Inflow(kind, ratio) => p(Aero::Inflow(Box::new(InflowTheory::new(
-                problem.model,
-                *kind,
-                *ratio,
-            )))),
-            Support::Harmonic(deficiency) => {
-                Linearisation::Pk(PkDifferentiator::new(problem, *deficiency))
+    /// The p method on a state-space theory, the p-k and k methods on a
+    /// harmonic one (their flutter points, g = 0, are the zero of the same
+    /// harmonic flutter determinant), with the theory's derivatives.
+    fn new(problem: &'p FlutterProblem<'a>) -> Result<Self, NoDerivatives> {
+        Ok(match &problem.theory {
+            Theory::StateSpace(aero) => Linearisation::P(Differentiator {
+                problem,
+                aero: aero.derivatives()?,
+            }),
+            Theory::Harmonic(aero) => {
+                Linearisation::Pk(PkDifferentiator::new(problem, aero.derivatives()?))
             }
-        }
+        })
     }
 
     /// The executor's flutter point refined, and the slopes of `parameters` there.
@@ -432,16 +422,6 @@ impl<'p, 'a> Linearisation<'p, 'a> {
         })
     }
 }
-
-/// ∂/∂Ω and ∂/∂U∞ of a dynamic-inflow model.
-const ROTOR_SPEED: Direction = Direction {
-    rotor_speed: 1.0,
-    forward_speed: 0.0,
-};
-const FORWARD_SPEED: Direction = Direction {
-    rotor_speed: 0.0,
-    forward_speed: 1.0,
-};
 
 /// dω_i/dθ = φᵀ(∂K − ω²∂M)φ / (2ω φᵀMφ) of the tracked natural modes at the
 /// rotor speed of the flutter point, for the structural properties.
@@ -503,10 +483,10 @@ pub enum Boundary {
 /// flutter sweep it does not depend on.
 pub fn boundary_point(case: &Case, boundary: Boundary) -> Result<f64, Error> {
     let settings = FlutterSettings::of(case)?;
-    let states = supported(case, &settings)?;
+    supported(case, &settings)?;
     let model = Model::new(case)?;
     let problem = FlutterProblem::new(&model, settings)?;
-    let method = Linearisation::new(&problem, &states);
+    let method = Linearisation::new(&problem).map_err(|e| refused(case, problem.settings.method, e))?;
     match boundary {
         Boundary::Flutter => {
             let analysis = flutter::execute(&problem)?;

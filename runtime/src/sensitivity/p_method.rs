@@ -1,25 +1,19 @@
-//! The sensitivities of the p method: the state-space model of a
-//! finite-state theory (Wagner/Jones, Peters 2-D; [`scalar`](super::scalar))
-//! or of a dynamic-inflow theory ([`inflow`](super::inflow)) differentiated
-//! exactly along the sweep variable and every parameter, and the flutter root
-//! refined on Re λ(U) = 0 with its eigenvalue derivative
+//! The sensitivities of the p method: the state-space model of the
+//! problem's theory differentiated exactly along the sweep variable and
+//! every parameter — the theory's blocks by the theory itself
+//! (`aero::StateSpaceDerivatives`), the structure's by the structure
+//! ([`structure_derivative`](super::structure_derivative)) — and the flutter
+//! root refined on Re λ(U) = 0 with its eigenvalue derivative
 //! ([`eigenvalue`](super::eigenvalue)).
 
 use super::eigenvalue::PencilRoot;
-use super::scalar;
-use super::{Parameter, Property, FORWARD_SPEED, ROTOR_SPEED};
-use crate::aero::dynamic_inflow::InflowTheory;
-use crate::aero::finite_state::{self, SectionStates};
-use crate::aero::section_blocks;
-use crate::aero::{StateSpace, Theory};
-use crate::case::SweepVariable;
+use super::{structure_derivative, sweep_parameter, Parameter};
+use crate::aero::{StateSpace, StateSpaceDerivatives, Theory};
 use crate::error::AnalysisError;
 use crate::flutter::problem::FlutterProblem;
-use crate::model::operating::{Operating, SpeedField};
-use crate::model::structure::Structure;
+use crate::model::operating::Operating;
 use crate::solver::Plant;
-use faer::c64;
-use kernels::Input;
+use faer::{c64, Mat};
 
 /// A refined flutter root: Re λ = 0 at the sweep parameter `speed`.
 pub(super) struct Point {
@@ -29,18 +23,11 @@ pub(super) struct Point {
     pub(super) along: c64,
 }
 
-/// The state-space theory a [`Differentiator`] differentiates.
-pub(super) enum Aero<'p, 'a> {
-    /// Finite-state section states along the span (Wagner, Peters 2-D).
-    Sections(&'p SectionStates),
-    /// A lifting line with a dynamic-inflow model (Pitt–Peters, Peters–He).
-    Inflow(Box<InflowTheory<'a>>),
-}
-
 /// Differentiates the p method's model of one problem.
 pub(super) struct Differentiator<'p, 'a> {
     pub(super) problem: &'p FlutterProblem<'a>,
-    pub(super) aero: Aero<'p, 'a>,
+    /// The derivatives of the problem's theory.
+    pub(super) aero: &'p dyn StateSpaceDerivatives,
 }
 
 impl Differentiator<'_, '_> {
@@ -103,123 +90,46 @@ impl Differentiator<'_, '_> {
             .collect()
     }
 
-    /// The speed field at a sweep parameter.
-    pub(super) fn field(&self, speed: f64) -> SpeedField {
-        self.at(speed).speed_field(&self.problem.model.case.span)
-    }
-
-    /// ∂(model)/∂U along the sweep: the aerodynamic blocks along the speed
-    /// field's direction ([`scalar`]: a wing's U∞ moves u₀; Ω moves u₀ by
-    /// r_root and u₁ by L; a rotor's U∞ moves u₀), and a rotor-speed sweep's
-    /// centrifugal ∂K/∂Ω; for the inflow models V_ref and the flow move too
-    /// ([`inflow`]).
+    /// ∂(model)/∂U along the sweep: the derivative along the parameter the
+    /// sweep variable is (a wing's airspeed its U∞, a rotor's Ω or U∞).
     pub(super) fn along_sweep(&self, speed: f64) -> Result<StateSpace, AnalysisError> {
-        let rotor = self.problem.settings.sweep.variable == SweepVariable::RotorSpeed;
-        let states = match &self.aero {
-            Aero::Inflow(theory) => {
-                let direction = if rotor { ROTOR_SPEED } else { FORWARD_SPEED };
-                return self.inflow_along(theory, speed, direction);
-            }
-            Aero::Sections(states) => states,
-        };
-        Ok(if rotor {
-            self.along_rotor_speed(states, speed)
-        } else {
-            self.along_field(states, self.field(speed), SpeedField { u0: 1.0, u1: 0.0 })
-        })
+        match sweep_parameter(self.problem.settings.sweep.variable) {
+            Some(parameter) => self.model_derivative(speed, parameter),
+            None => Ok(zero(&self.model(speed)?)),
+        }
     }
 
-    /// ∂(model)/∂Ω of section states: the speed field (r_root, L) and the
-    /// centrifugal ∂K/∂Ω.
-    pub(super) fn along_rotor_speed(&self, states: &SectionStates, speed: f64) -> StateSpace {
-        let model = self.problem.model;
-        let span = &model.case.span;
-        let delta = SpeedField {
-            u0: span.root,
-            u1: span.length(),
-        };
-        let mut d = self.along_field(states, self.field(speed), delta);
-        self.add_centrifugal(&mut d, speed);
-        d
-    }
-
-    /// Adds the centrifugal ∂K/∂Ω at the sweep parameter to `d`.
-    pub(super) fn add_centrifugal(&self, d: &mut StateSpace, speed: f64) {
-        let model = self.problem.model;
-        let omega = self.at(speed).rotor_speed;
-        let dk = Structure::rotor_speed_derivative(&model.integrator, model.basis, omega);
-        d.k = &d.k + &dk;
-    }
-
-    /// The aerodynamic blocks' derivative with respect to the section input
-    /// `wrt` of the segments `range`, times `factor`.
-    pub(super) fn section_derivative(
-        &self,
-        speed: f64,
-        range: std::ops::Range<usize>,
-        wrt: Input,
-        factor: f64,
-    ) -> Result<StateSpace, AnalysisError> {
-        let model = self.problem.model;
-        let d = match &self.aero {
-            Aero::Sections(states) => {
-                let add = section_blocks::derivative(&model.integrator, &model.basis, range, wrt);
-                self.aero_on(self.field(speed), &add, states)
-            }
-            Aero::Inflow(theory) => self.inflow_section_derivative(theory, speed, range, wrt)?,
-        };
-        Ok(if factor != 1.0 {
-            d.scaled(&finite_state::degrees(), |_| factor)
-        } else {
-            d
-        })
-    }
-
-    /// ∂(model)/∂θ at a sweep parameter.
+    /// ∂(model)/∂θ at a sweep parameter: the theory's blocks and the
+    /// structure's M and K (a structural property's, the centrifugal ∂K/∂Ω).
     pub(super) fn model_derivative(
         &self,
         speed: f64,
         parameter: Parameter,
     ) -> Result<StateSpace, AnalysisError> {
-        let model = self.problem.model;
-        let segments = model.case.span.segments.len();
-        let aero = |range, wrt, factor| self.section_derivative(speed, range, wrt, factor);
-        Ok(match parameter {
-            Parameter::AirDensity => aero(0..segments, Input::Rho, 1.0)?,
-            Parameter::ForwardSpeed => match &self.aero {
-                Aero::Inflow(theory) => self.inflow_along(theory, speed, FORWARD_SPEED)?,
-                Aero::Sections(states) => {
-                    self.along_field(states, self.field(speed), SpeedField { u0: 1.0, u1: 0.0 })
-                }
-            },
-            Parameter::RotorSpeed => match &self.aero {
-                Aero::Sections(states) => self.along_rotor_speed(states, speed),
-                Aero::Inflow(theory) => self.inflow_along(theory, speed, ROTOR_SPEED)?,
-            },
-            // dC_Lα/dAR × ∂/∂C_Lα.
-            Parameter::AspectRatio => {
-                let a = model.case.analysis.aspect_ratio.unwrap_or(f64::NAN);
-                let f = scalar::lift_slope_derivative(a);
-                aero(0..segments, Input::Cla, f)?
+        let at = self.at(speed);
+        let mut d = self.aero.derivative(&at, parameter)?;
+        if let Some(s) = structure_derivative(self.problem.model, at.rotor_speed, parameter) {
+            if let Some(m) = s.mass {
+                d.m = &d.m + &m;
             }
-            Parameter::Section { segment, property } => match property.structural() {
-                Some(p) => {
-                    let s = Structure::derivative(
-                        &model.integrator,
-                        model.basis,
-                        self.at(speed).rotor_speed,
-                        segment,
-                        p,
-                    );
-                    let mut d = aero(0..0, Input::Rho, 1.0)?;
-                    d.m = s.mass;
-                    d.k = s.stiffness;
-                    d
-                }
-                // b = c/2.
-                None if property == Property::Chord => aero(segment..segment + 1, Input::B, 0.5)?,
-                None => aero(segment..segment + 1, Input::A, 1.0)?,
-            },
-        })
+            d.k = &d.k + &s.stiffness;
+        }
+        Ok(d)
+    }
+}
+
+/// A model's blocks, zero.
+fn zero(model: &StateSpace) -> StateSpace {
+    let z = |m: &Mat<f64>| Mat::zeros(m.nrows(), m.ncols());
+    StateSpace {
+        m: z(&model.m),
+        c: z(&model.c),
+        k: z(&model.k),
+        d: z(&model.d),
+        mz: z(&model.mz),
+        cz: z(&model.cz),
+        kz: z(&model.kz),
+        ez: z(&model.ez),
+        gz: z(&model.gz),
     }
 }

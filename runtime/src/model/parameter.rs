@@ -1,5 +1,8 @@
 //! The inputs a flutter point is differentiated with respect to: a section
-//! property of one segment, or a scalar key of the case.
+//! property of one segment, or a scalar key of the case. The structure
+//! (`structure::Structure::derivative`) and the aerodynamic theories
+//! (`aero::StateSpaceDerivatives`, `aero::HarmonicDerivatives`) differentiate
+//! along them; `sensitivity` combines their derivatives.
 
 use crate::case::section::Layout;
 use crate::case::{Case, Kind, SweepVariable, TheoryName};
