@@ -28,9 +28,11 @@ use crate::model::operating::flow::BladeFrameFlow;
 use crate::model::operating::Operating;
 use crate::model::Model;
 use faer::{c64, Mat};
+use forward::Real;
 use std::sync::OnceLock;
 
 mod derivative;
+pub(crate) mod forward;
 
 /// Below this distance from resonance, |e^{kh + i2πm} − 1|, the returning
 /// wake amplifies the shed vorticity more than twofold and a warning is given.
@@ -241,96 +243,33 @@ impl HarmonicAero for StripTheory<'_> {
 /// Per-unit-span load coefficients of one section: (L_h, L_θ, M_h, M_θ) with
 /// L = L_h h + L_θ θ and M = M_h h + M_θ θ.
 pub fn section_coefficients(rho: f64, b: f64, a: f64, speed: f64, omega: f64, c: c64) -> [c64; 4] {
-    let i = c64::new(0.0, 1.0);
+    load_coefficients(rho, b, a, speed, omega, c)
+}
+
+/// [`section_coefficients`] on any [`Real`] numbers: on f64 the loads, on
+/// [`forward::RealDual`] their exact derivative along one input (`c`
+/// carrying dC/dk · dk of that input).
+pub(crate) fn load_coefficients<R: Real>(
+    rho: R,
+    b: R,
+    a: R,
+    speed: R,
+    omega: R,
+    c: R::Complex,
+) -> [R::Complex; 4] {
+    let i = R::i();
+    let half = R::from(0.5);
     let w2 = omega * omega;
-    let nc = std::f64::consts::PI * rho * b * b;
-    let circ = 2.0 * std::f64::consts::PI * rho * speed * b * c;
+    let nc = R::from(std::f64::consts::PI) * rho * b * b;
+    let circ = R::from(2.0 * std::f64::consts::PI) * rho * speed * b * c;
     // Downwash at ¾ chord per unit h and per unit θ.
     let w_h = i * omega;
-    let w_t = speed + b * (0.5 - a) * i * omega;
-    let l_h = -w2 * nc + circ * w_h;
-    let l_t = nc * (i * omega * speed + b * a * w2) + circ * w_t;
-    let m_h = -nc * b * a * w2 + circ * b * (a + 0.5) * w_h;
-    let m_t = nc * (-speed * b * (0.5 - a) * i * omega + b * b * (0.125 + a * a) * w2)
-        + circ * b * (a + 0.5) * w_t;
-    [l_h, l_t, m_h, m_t]
-}
-
-/// A complex value and its derivative along one input.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Dual {
-    pub v: c64,
-    pub d: c64,
-}
-
-impl Dual {
-    pub fn real(v: f64, d: f64) -> Dual {
-        Dual {
-            v: c64::new(v, 0.0),
-            d: c64::new(d, 0.0),
-        }
-    }
-    fn add(self, o: Dual) -> Dual {
-        Dual {
-            v: self.v + o.v,
-            d: self.d + o.d,
-        }
-    }
-    fn mul(self, o: Dual) -> Dual {
-        Dual {
-            v: self.v * o.v,
-            d: self.d * o.v + self.v * o.d,
-        }
-    }
-    fn scale(self, f: c64) -> Dual {
-        Dual {
-            v: f * self.v,
-            d: f * self.d,
-        }
-    }
-}
-
-/// [`section_coefficients`] with the derivative along one input carried
-/// (forward-mode differentiation of the same expressions; `c` carries
-/// dC/dk · dk of that input).
-pub(crate) fn section_coefficients_dual(
-    rho: Dual,
-    b: Dual,
-    a: Dual,
-    speed: Dual,
-    omega: Dual,
-    c: Dual,
-) -> [Dual; 4] {
-    let i = c64::new(0.0, 1.0);
-    let pi = c64::new(std::f64::consts::PI, 0.0);
-    let one = Dual::real(1.0, 0.0);
-    let w2 = omega.mul(omega);
-    let nc = rho.mul(b).mul(b).scale(pi);
-    let circ = rho.mul(speed).mul(b).mul(c).scale(2.0 * pi);
-    let half_minus_a = Dual::real(0.5, 0.0).add(a.scale(-one.v));
-    let a_plus_half = a.add(Dual::real(0.5, 0.0));
-    let w_h = omega.scale(i);
-    let w_t = speed.add(b.mul(half_minus_a).mul(omega).scale(i));
-    let l_h = w2.mul(nc).scale(-one.v).add(circ.mul(w_h));
-    let l_t = nc
-        .mul(omega.mul(speed).scale(i).add(b.mul(a).mul(w2)))
-        .add(circ.mul(w_t));
-    let m_h = nc
-        .mul(b)
-        .mul(a)
-        .mul(w2)
-        .scale(-one.v)
-        .add(circ.mul(b).mul(a_plus_half).mul(w_h));
-    let m_t = nc
-        .mul(
-            speed
-                .mul(b)
-                .mul(half_minus_a)
-                .mul(omega)
-                .scale(-i)
-                .add(b.mul(b).mul(Dual::real(0.125, 0.0).add(a.mul(a))).mul(w2)),
-        )
-        .add(circ.mul(b).mul(a_plus_half).mul(w_t));
+    let w_t = speed + b * (half - a) * omega * i;
+    let l_h = -(w2 * nc) + circ * w_h;
+    let l_t = nc * (omega * speed * i + b * a * w2) + circ * w_t;
+    let m_h = -(nc * b * a * w2) + circ * b * (a + half) * w_h;
+    let m_t = nc * (-(speed * b * (half - a) * omega) * i + b * b * (R::from(0.125) + a * a) * w2)
+        + circ * b * (a + half) * w_t;
     [l_h, l_t, m_h, m_t]
 }
 

@@ -1,7 +1,7 @@
 //! The exact derivatives of the strip loads F(ω, U) (eqs. 3-15..3-20; on a
 //! blade eqs. 4-19..4-22 at k(r) = bω/U(r), U = Ωr + U∞ of eq. 4-30) for the
 //! sensitivities of the p-k and k methods: the section coefficients
-//! differentiated forward ([`section_coefficients_dual`]) in the wing's
+//! differentiated forward ([`load_coefficients`] on [`RealDual`]) in the wing's
 //! kernels or in the blade's quadrature, where a segment's property moves
 //! that segment's nodes alone, with the dependence of C(k) on k through
 //! dC/dk in closed form (`aero::theodorsen::theodorsen_derivative`). With
@@ -10,10 +10,8 @@
 //! segment's half chord (dh = −h db/b), m = ω/(QΩ) with ω and Ω unless the
 //! case fixes it (`Deficiency::frequency_ratio_increment`).
 
-use super::{
-    force_of_coefficients, force_of_node_coefficients, section_coefficients_dual, Dual,
-    StripTheory,
-};
+use super::forward::{ComplexDual, RealDual};
+use super::{force_of_coefficients, force_of_node_coefficients, load_coefficients, StripTheory};
 use crate::aero::{Along, HarmonicDerivatives};
 use crate::case::section::Section;
 use crate::case::Kind;
@@ -82,20 +80,24 @@ impl StripTheory<'_> {
             let (c, u, d_u) = if u > 0.0 {
                 let k = b * omega / u;
                 let dk = d_b * omega / u + b * d_w / u - b * omega * d_u / (u * u);
-                let c = Dual {
+                let c = ComplexDual {
                     v: motion.eval(k, section),
                     d: motion.increment(k, section, dk, d_b, d_m),
                 };
                 (c, u, d_u)
             } else {
-                (Dual::real(0.5, 0.0), 0.0, 0.0)
+                let half = ComplexDual {
+                    v: c64::new(0.5, 0.0),
+                    d: c64::new(0.0, 0.0),
+                };
+                (half, 0.0, 0.0)
             };
-            let d = section_coefficients_dual(
-                Dual::real(rho, one(seed == Seed::Density)),
-                Dual::real(b, d_b),
-                Dual::real(a, d_a),
-                Dual::real(u, d_u),
-                Dual::real(omega, d_w),
+            let d = load_coefficients(
+                RealDual::new(rho, one(seed == Seed::Density)),
+                RealDual::new(b, d_b),
+                RealDual::new(a, d_a),
+                RealDual::new(u, d_u),
+                RealDual::new(omega, d_w),
                 c,
             );
             [d[0].d, d[1].d, d[2].d, d[3].d]
