@@ -1,12 +1,12 @@
-//! The sensitivities of the p-k and k methods (Theodorsen's strip theory) on
-//! wings and blades, and of the modified k method with Loewy's returning
-//! wake (loewy-k, hover).
+//! The sensitivities of the p-k and k methods (and of the modified k method
+//! of a blade) on a harmonic theory, on wings and blades.
 //!
 //! At a p-k flutter point p = iω, so the p-k equation is the harmonic one,
 //!   T(ω, U, θ) x = (−ω²M + K − F(ω, U)) x = 0,
-//! with F the strip loads of eqs. 3-15..3-20 at k = bω/U (on a blade eqs.
-//! 4-19..4-22 at k(r) = bω/U(r), U = Ωr + U∞ of eq. 4-30, and K(Ω) with its
-//! centrifugal terms; U is then the sweep variable Ω or U∞). With μ the
+//! with F the theory's force (the strip loads of eqs. 3-15..3-20 at
+//! k = bω/U; on a blade eqs. 4-19..4-22 at k(r) = bω/U(r), U = Ωr + U∞ of
+//! eq. 4-30, and K(Ω) with its centrifugal terms; U is then the sweep
+//! variable Ω or U∞). With μ the
 //! eigenvalue of T nearest zero (right vector x, left y), the point is
 //! μ(ω, U) = 0, refined by Newton's method on its real and imaginary parts;
 //! along the boundary ∂μ/∂ω dω + ∂μ/∂U dU + ∂μ/∂θ dθ = 0, two real equations
@@ -14,12 +14,11 @@
 //!   ∂T/∂ω = −2ωM − ∂F/∂ω,  ∂T/∂U = −∂F/∂U,  ∂T/∂θ = ∂K − ω²∂M − ∂F/∂θ.
 //! ∂F is the problem's theory's own (`aero::HarmonicDerivatives`: the
 //! section coefficients differentiated forward in the same assembly, with
-//! the deficiency's dC); along Ω, ∂T/∂Ω adds the structure's centrifugal
+//! dC of the circulation function); along Ω, ∂T/∂Ω adds the structure's centrifugal
 //! ∂K/∂Ω ([`structure_derivative`](super::structure_derivative)).
 //!
-//! At ω = 0 the same matrix is the static one, T(0, U) = K − F(0, U) with
-//! C(0) = 1 (Loewy's static limit h_far/(h_far + π) of eq. W-1 where
-//! m = ω/(QΩ) = 0 or m is held at an integer, `MotionDeficiency::StaticWake`):
+//! At ω = 0 the same matrix is the static one, T(0, U) = K − F(0, U) (the
+//! theory's static limit, e.g. C(0) = 1, or eq. W-1's far wake):
 //! static divergence is the airspeed U_D where its real eigenvalue μ
 //! nearest zero vanishes, and along det T(0, U_D(θ), θ) = 0
 //!   dU_D/dθ = −(yᴴ ∂T(0)/∂θ x)/(yᴴ ∂T(0)/∂U x).
@@ -192,7 +191,7 @@ impl PkDifferentiator<'_, '_> {
 
     /// Newton's method on μ(U) = 0, μ the real eigenvalue nearest zero of
     /// the static matrix T(0, U) = K − F(0, U) (the divergence condition
-    /// det T(0, U) = 0; C(0) = 1, or Loewy's k → 0 limit), from the
+    /// det T(0, U) = 0, at the theory's static limit), from the
     /// executor's divergence point, with ∂μ/∂U = yᴴ ∂T/∂U x / (yᴴx), ∂T/∂U = −∂F(0, U)/∂U (+ ∂K/∂Ω
     /// of a rotor-speed sweep).
     pub fn refine_static(&self, speed: f64) -> Result<StaticPoint, AnalysisError> {
