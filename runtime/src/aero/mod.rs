@@ -92,7 +92,8 @@ pub trait StateSpaceDerivatives: Sync {
     /// alone: the structure's own M and K and its centrifugal ∂K/∂Ω are the
     /// structure's (`Structure::derivative`, `Structure::rotor_speed_derivative`),
     /// zero here.
-    fn derivative(&self, at: &Operating, parameter: Parameter) -> Result<StateSpace, AnalysisError>;
+    fn derivative(&self, at: &Operating, parameter: Parameter)
+        -> Result<StateSpace, AnalysisError>;
 }
 
 /// A theory's refusal to differentiate: it gives no derivatives (the

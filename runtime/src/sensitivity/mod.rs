@@ -141,7 +141,8 @@ pub fn analyse(case: &Case) -> Result<SensitivityAnalysis, Error> {
     supported(case, &settings)?;
     let model = Model::new(case)?;
     let problem = FlutterProblem::new(&model, settings)?;
-    let method = Linearisation::new(&problem).map_err(|e| refused(case, problem.settings.method, e))?;
+    let method =
+        Linearisation::new(&problem).map_err(|e| refused(case, problem.settings.method, e))?;
     let analysis = flutter::execute(&problem)?;
     let Some(first) = analysis.flutter.first().cloned() else {
         return Err(AnalysisError::NoFlutterToDifferentiate {
@@ -486,7 +487,8 @@ pub fn boundary_point(case: &Case, boundary: Boundary) -> Result<f64, Error> {
     supported(case, &settings)?;
     let model = Model::new(case)?;
     let problem = FlutterProblem::new(&model, settings)?;
-    let method = Linearisation::new(&problem).map_err(|e| refused(case, problem.settings.method, e))?;
+    let method =
+        Linearisation::new(&problem).map_err(|e| refused(case, problem.settings.method, e))?;
     match boundary {
         Boundary::Flutter => {
             let analysis = flutter::execute(&problem)?;

@@ -160,7 +160,11 @@ impl InflowTheory<'_> {
 }
 
 impl StateSpaceDerivatives for InflowTheory<'_> {
-    fn derivative(&self, at: &Operating, parameter: Parameter) -> Result<StateSpace, AnalysisError> {
+    fn derivative(
+        &self,
+        at: &Operating,
+        parameter: Parameter,
+    ) -> Result<StateSpace, AnalysisError> {
         let segments = self.model.case.span.segments.len();
         let section = |range, wrt, factor| self.section_derivative(at, range, wrt, factor);
         match parameter {
@@ -189,9 +193,7 @@ impl StateSpaceDerivatives for InflowTheory<'_> {
                 // A structural property moves no aerodynamic block.
                 Some(_) => section(0..0, Input::Rho, 1.0),
                 // b = c/2.
-                None if property == Property::Chord => {
-                    section(segment..segment + 1, Input::B, 0.5)
-                }
+                None if property == Property::Chord => section(segment..segment + 1, Input::B, 0.5),
                 None => section(segment..segment + 1, Input::A, 1.0),
             },
         }

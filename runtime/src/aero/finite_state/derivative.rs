@@ -77,7 +77,11 @@ impl FiniteStateTheory<'_> {
 impl StateSpaceDerivatives for FiniteStateTheory<'_> {
     /// A wing's U∞ moves u₀; Ω moves u₀ by r_root and u₁ by L; a rotor's U∞
     /// moves u₀.
-    fn derivative(&self, at: &Operating, parameter: Parameter) -> Result<StateSpace, AnalysisError> {
+    fn derivative(
+        &self,
+        at: &Operating,
+        parameter: Parameter,
+    ) -> Result<StateSpace, AnalysisError> {
         let span = &self.model.case.span;
         let segments = span.segments.len();
         let field = at.speed_field(span);
@@ -101,9 +105,7 @@ impl StateSpaceDerivatives for FiniteStateTheory<'_> {
                 // A structural property moves no aerodynamic block.
                 Some(_) => section(0..0, Input::Rho, 1.0),
                 // b = c/2.
-                None if property == Property::Chord => {
-                    section(segment..segment + 1, Input::B, 0.5)
-                }
+                None if property == Property::Chord => section(segment..segment + 1, Input::B, 0.5),
                 None => section(segment..segment + 1, Input::A, 1.0),
             },
         })

@@ -26,7 +26,10 @@ enum Seed {
     HalfChord(usize),
     ElasticAxis(usize),
     /// The speeds along a direction: dU(r) = dΩ r + dU∞.
-    Speeds { rotor_speed: f64, forward_speed: f64 },
+    Speeds {
+        rotor_speed: f64,
+        forward_speed: f64,
+    },
     Frequency,
 }
 
