@@ -6,10 +6,61 @@
 //! contribution alone, so the derivative with respect to one segment's input
 //! is that function over that segment.
 
+use crate::case::Case;
 use crate::model::basis::{Basis, Integrator};
+use crate::model::parameter::{Parameter, Property};
 use faer::Mat;
 use kernels::{dynamic_inflow, lifting_line, Input, Layout, SegmentMoments, Sink};
 use std::ops::Range;
+
+/// How a parameter enters the aerodynamic loads: through the speeds, or
+/// through a section input of some segments.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) enum Moves {
+    /// dΩ (rad/s) and dU∞ (m/s) per unit of the parameter: a local speed
+    /// moves by dU(r) = r dΩ + dU∞ (eq. 4-30; a wing's airspeed is its U∞).
+    Speeds { rotor_speed: f64, forward_speed: f64 },
+    /// The section input `input` of the segments `segments`, by `factor`
+    /// per unit of the parameter (none for a structural property).
+    Section {
+        segments: Range<usize>,
+        input: Input,
+        factor: f64,
+    },
+}
+
+/// How `parameter` of `case` enters the loads: ρ every segment's, the chord
+/// its segment's b = c/2 (½ per unit chord), the elastic axis its segment's
+/// a, the aspect ratio every segment's C_Lα (by dC_Lα/dAR of eq. 2-15); a
+/// structural property no segment's.
+pub(crate) fn moves(parameter: Parameter, case: &Case) -> Moves {
+    let all = 0..case.span.segments.len();
+    let section = |segments, input, factor| Moves::Section {
+        segments,
+        input,
+        factor,
+    };
+    match parameter {
+        Parameter::ForwardSpeed => Moves::Speeds {
+            rotor_speed: 0.0,
+            forward_speed: 1.0,
+        },
+        Parameter::RotorSpeed => Moves::Speeds {
+            rotor_speed: 1.0,
+            forward_speed: 0.0,
+        },
+        Parameter::AirDensity => section(all, Input::Rho, 1.0),
+        Parameter::AspectRatio => {
+            let a = case.analysis.aspect_ratio.unwrap_or(f64::NAN);
+            section(all, Input::Cla, super::wagner::lift_slope_derivative(a))
+        }
+        Parameter::Section { segment, property } => match property.structural() {
+            Some(_) => section(0..0, Input::Rho, 1.0),
+            None if property == Property::Chord => section(segment..segment + 1, Input::B, 0.5),
+            None => section(segment..segment + 1, Input::A, 1.0),
+        },
+    }
+}
 
 /// The derivative of the lifting-line blocks with respect to the input `wrt`
 /// of the segments `segments` (one segment for b and a, all of them for ρ

@@ -30,10 +30,11 @@
 
 use super::{blocks_degrees, state_space_with, Assembly, Frozen, InflowTheory};
 use crate::aero::polar::{polar, sum};
-use crate::aero::{finite_state, section_blocks, StateSpace, StateSpaceDerivatives};
+use crate::aero::section_blocks::{self, Moves};
+use crate::aero::{finite_state, StateSpace, StateSpaceDerivatives};
 use crate::error::AnalysisError;
 use crate::model::operating::{Operating, SpeedField};
-use crate::model::parameter::{Parameter, Property};
+use crate::model::parameter::Parameter;
 use crate::model::structure::Structure;
 use faer::Mat;
 use kernels::dynamic_inflow::{Block as InflowBlock, Inputs};
@@ -160,42 +161,23 @@ impl InflowTheory<'_> {
 }
 
 impl StateSpaceDerivatives for InflowTheory<'_> {
-    fn derivative(
-        &self,
-        at: &Operating,
-        parameter: Parameter,
-    ) -> Result<StateSpace, AnalysisError> {
-        let segments = self.model.case.span.segments.len();
-        let section = |range, wrt, factor| self.section_derivative(at, range, wrt, factor);
-        match parameter {
-            Parameter::AirDensity => section(0..segments, Input::Rho, 1.0),
-            Parameter::ForwardSpeed => self.along(
+    fn derivative(&self, at: &Operating, parameter: Parameter) -> Result<StateSpace, AnalysisError> {
+        match section_blocks::moves(parameter, self.model.case) {
+            Moves::Speeds {
+                rotor_speed,
+                forward_speed,
+            } => self.along(
                 at,
                 Direction {
-                    rotor_speed: 0.0,
-                    forward_speed: 1.0,
+                    rotor_speed,
+                    forward_speed,
                 },
             ),
-            Parameter::RotorSpeed => self.along(
-                at,
-                Direction {
-                    rotor_speed: 1.0,
-                    forward_speed: 0.0,
-                },
-            ),
-            // dC_Lα/dAR × ∂/∂C_Lα.
-            Parameter::AspectRatio => {
-                let a = self.model.case.analysis.aspect_ratio.unwrap_or(f64::NAN);
-                let f = crate::aero::wagner::lift_slope_derivative(a);
-                section(0..segments, Input::Cla, f)
-            }
-            Parameter::Section { segment, property } => match property.structural() {
-                // A structural property moves no aerodynamic block.
-                Some(_) => section(0..0, Input::Rho, 1.0),
-                // b = c/2.
-                None if property == Property::Chord => section(segment..segment + 1, Input::B, 0.5),
-                None => section(segment..segment + 1, Input::A, 1.0),
-            },
+            Moves::Section {
+                segments,
+                input,
+                factor,
+            } => self.section_derivative(at, segments, input, factor),
         }
     }
 }

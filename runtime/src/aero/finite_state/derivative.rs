@@ -2,17 +2,17 @@
 //! Peters 2-D) for the p method's sensitivities: along the speeds by the
 //! polar forms of the blocks in the speed field (`aero::polar`), along a
 //! section input (ρ, b, a, C_Lα) by the generated block derivatives
-//! (`aero::section_blocks`), and along the aspect ratio through the 3-D lift
-//! slope C_Lα(AR) of eq. 2-15 (C_Lα enters ĉ, so the blocks are not affine
-//! in it).
+//! (`aero::section_blocks`; the aspect ratio through the 3-D lift slope
+//! C_Lα(AR) of eq. 2-15, which enters ĉ, so the blocks are not affine in
+//! it).
 
 use super::{degrees, state_space_with, AddBlock, FiniteStateTheory};
 use crate::aero::polar::polar;
-use crate::aero::wagner::lift_slope_derivative;
-use crate::aero::{section_blocks, StateSpace, StateSpaceDerivatives};
+use crate::aero::section_blocks::{self, Moves};
+use crate::aero::{StateSpace, StateSpaceDerivatives};
 use crate::error::AnalysisError;
 use crate::model::operating::{Operating, SpeedField};
-use crate::model::parameter::{Parameter, Property};
+use crate::model::parameter::Parameter;
 use crate::model::structure::Structure;
 use faer::Mat;
 use kernels::Input;
@@ -77,37 +77,25 @@ impl FiniteStateTheory<'_> {
 impl StateSpaceDerivatives for FiniteStateTheory<'_> {
     /// A wing's U∞ moves u₀; Ω moves u₀ by r_root and u₁ by L; a rotor's U∞
     /// moves u₀.
-    fn derivative(
-        &self,
-        at: &Operating,
-        parameter: Parameter,
-    ) -> Result<StateSpace, AnalysisError> {
+    fn derivative(&self, at: &Operating, parameter: Parameter) -> Result<StateSpace, AnalysisError> {
         let span = &self.model.case.span;
-        let segments = span.segments.len();
         let field = at.speed_field(span);
-        let section = |range, wrt, factor| self.section_derivative(field, range, wrt, factor);
-        Ok(match parameter {
-            Parameter::AirDensity => section(0..segments, Input::Rho, 1.0),
-            Parameter::ForwardSpeed => self.along_field(field, SpeedField { u0: 1.0, u1: 0.0 }),
-            Parameter::RotorSpeed => self.along_field(
+        Ok(match section_blocks::moves(parameter, self.model.case) {
+            Moves::Speeds {
+                rotor_speed,
+                forward_speed,
+            } => self.along_field(
                 field,
                 SpeedField {
-                    u0: span.root,
-                    u1: span.length(),
+                    u0: rotor_speed * span.root + forward_speed,
+                    u1: rotor_speed * span.length(),
                 },
             ),
-            // dC_Lα/dAR × ∂/∂C_Lα.
-            Parameter::AspectRatio => {
-                let a = self.model.case.analysis.aspect_ratio.unwrap_or(f64::NAN);
-                section(0..segments, Input::Cla, lift_slope_derivative(a))
-            }
-            Parameter::Section { segment, property } => match property.structural() {
-                // A structural property moves no aerodynamic block.
-                Some(_) => section(0..0, Input::Rho, 1.0),
-                // b = c/2.
-                None if property == Property::Chord => section(segment..segment + 1, Input::B, 0.5),
-                None => section(segment..segment + 1, Input::A, 1.0),
-            },
+            Moves::Section {
+                segments,
+                input,
+                factor,
+            } => self.section_derivative(field, segments, input, factor),
         })
     }
 }

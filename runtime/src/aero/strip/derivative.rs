@@ -12,12 +12,13 @@
 
 use super::forward::{ComplexDual, RealDual};
 use super::{force_of_coefficients, force_of_node_coefficients, load_coefficients, StripTheory};
+use crate::aero::section_blocks::{self, Moves};
 use crate::aero::{Along, HarmonicDerivatives};
 use crate::case::section::Section;
 use crate::case::Kind;
 use crate::model::operating::Operating;
-use crate::model::parameter::{Parameter, Property};
 use faer::{c64, Mat};
+use kernels::Input;
 
 /// What a derivative of the strip loads is taken along.
 #[derive(Clone, Copy, PartialEq)]
@@ -138,31 +139,35 @@ impl HarmonicDerivatives for StripTheory<'_> {
         let Along::Parameter(parameter) = along else {
             return seed(Seed::Frequency);
         };
-        let speeds = |rotor_speed, forward_speed| {
-            seed(Seed::Speeds {
+        match section_blocks::moves(parameter, self.model.case) {
+            Moves::Speeds {
                 rotor_speed,
                 forward_speed,
-            })
-        };
-        match parameter {
-            Parameter::AirDensity => seed(Seed::Density),
-            Parameter::ForwardSpeed => speeds(0.0, 1.0),
-            Parameter::RotorSpeed => speeds(1.0, 0.0),
-            Parameter::Section {
-                segment,
-                property: Property::Chord,
+            } => seed(Seed::Speeds {
+                rotor_speed,
+                forward_speed,
+            }),
+            Moves::Section {
+                segments,
+                input: Input::Rho,
+                ..
+            } if !segments.is_empty() => seed(Seed::Density),
+            Moves::Section {
+                segments,
+                input: Input::B,
+                factor,
             } => {
-                // b = c/2.
-                let f = seed(Seed::HalfChord(segment));
-                Mat::from_fn(f.nrows(), f.ncols(), |i, j| 0.5 * f[(i, j)])
+                let f = seed(Seed::HalfChord(segments.start));
+                Mat::from_fn(f.nrows(), f.ncols(), |i, j| factor * f[(i, j)])
             }
-            Parameter::Section {
-                segment,
-                property: Property::ElasticAxis,
-            } => seed(Seed::ElasticAxis(segment)),
-            // The structural properties, and wagner-p's aspect ratio, which
-            // the strip loads do not depend on.
-            Parameter::Section { .. } | Parameter::AspectRatio => {
+            Moves::Section {
+                segments,
+                input: Input::A,
+                ..
+            } => seed(Seed::ElasticAxis(segments.start)),
+            // A structural property, and the 3-D lift slope, which the strip
+            // loads (2π) do not take.
+            Moves::Section { .. } => {
                 let n = self.model.basis.size();
                 Mat::zeros(n, n)
             }
