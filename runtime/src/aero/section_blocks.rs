@@ -19,7 +19,10 @@ use std::ops::Range;
 pub(crate) enum Moves {
     /// dΩ (rad/s) and dU∞ (m/s) per unit of the parameter: a local speed
     /// moves by dU(r) = r dΩ + dU∞ (eq. 4-30; a wing's airspeed is its U∞).
-    Speeds { rotor_speed: f64, forward_speed: f64 },
+    Speeds {
+        rotor_speed: f64,
+        forward_speed: f64,
+    },
     /// The section input `input` of the segments `segments`, by `factor`
     /// per unit of the parameter (none for a structural property).
     Section {

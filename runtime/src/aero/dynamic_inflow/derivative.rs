@@ -161,7 +161,11 @@ impl InflowTheory<'_> {
 }
 
 impl StateSpaceDerivatives for InflowTheory<'_> {
-    fn derivative(&self, at: &Operating, parameter: Parameter) -> Result<StateSpace, AnalysisError> {
+    fn derivative(
+        &self,
+        at: &Operating,
+        parameter: Parameter,
+    ) -> Result<StateSpace, AnalysisError> {
         match section_blocks::moves(parameter, self.model.case) {
             Moves::Speeds {
                 rotor_speed,

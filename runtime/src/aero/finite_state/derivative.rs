@@ -77,7 +77,11 @@ impl FiniteStateTheory<'_> {
 impl StateSpaceDerivatives for FiniteStateTheory<'_> {
     /// A wing's U∞ moves u₀; Ω moves u₀ by r_root and u₁ by L; a rotor's U∞
     /// moves u₀.
-    fn derivative(&self, at: &Operating, parameter: Parameter) -> Result<StateSpace, AnalysisError> {
+    fn derivative(
+        &self,
+        at: &Operating,
+        parameter: Parameter,
+    ) -> Result<StateSpace, AnalysisError> {
         let span = &self.model.case.span;
         let field = at.speed_field(span);
         Ok(match section_blocks::moves(parameter, self.model.case) {
