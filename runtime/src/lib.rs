@@ -7,12 +7,14 @@
 //! 3. [`aero`]: one theory's aerodynamic model, and [`solver`]: one solver,
 //!    paired into a [`flutter::problem::FlutterProblem`];
 //! 4. [`flutter`]: the executor (tracked roots, refined flutter and divergence
-//!    points, a verdict), [`sensitivity`] on the same problem, [`parameter_sweep`]
-//!    over many cases;
+//!    points, a verdict), [`sensitivity`] on the same problem, [`design`]
+//!    (a certified flutter point by a direct solve, continued across a
+//!    study) and [`parameter_sweep`] over many cases;
 //! 5. [`report`]: tables, JSON, CSV and plots.
 
 pub mod aero;
 pub mod case;
+pub mod design;
 pub mod error;
 pub mod flutter;
 pub mod linalg;

@@ -1,8 +1,11 @@
 //! A parameter study: one flutter analysis per value of a numeric case key
 //! (`aeroflutter sweep`), the values analysed in parallel. A value whose case
-//! or analysis fails keeps its error; the others are kept.
+//! or analysis fails keeps its error; the others are kept. Continued
+//! ([`continue_all`]), each value's flutter point is solved directly from the
+//! last one's (`design`), the values in the order given.
 
 use crate::case::{self, Case, Override};
+use crate::design::{self, Anchor, DesignPoint};
 use crate::error::Error;
 use crate::flutter::{analyse, FlutterAnalysis};
 use rayon::prelude::*;
@@ -51,6 +54,43 @@ pub fn analyse_all<'a>(
             let r = analyse(c);
             done();
             Ok((c, r?))
+        })
+        .collect()
+}
+
+/// One certified flutter point per case (`design::flutter_point`), each
+/// continued from the last one solved before it: the values are cut into
+/// as many contiguous chains as there are threads, each chain run in order
+/// (its first value from a coarse sweep), the chains in parallel. A value
+/// that fails keeps its error and the next continues from the last one
+/// solved; `done` is called as each ends.
+pub fn continue_all<'a>(
+    cases: &'a [Result<Case, Error>],
+    coarse_points: usize,
+    done: &(dyn Fn() + Sync),
+) -> Vec<Result<(&'a Case, DesignPoint), Error>> {
+    crate::linalg::single_threaded();
+    let chains = rayon::current_num_threads().clamp(1, cases.len().max(1));
+    let bounds: Vec<std::ops::Range<usize>> = (0..chains)
+        .map(|k| k * cases.len() / chains..(k + 1) * cases.len() / chains)
+        .collect();
+    bounds
+        .into_par_iter()
+        .flat_map_iter(|range| {
+            let mut last: Option<Anchor> = None;
+            let mut out = Vec::with_capacity(range.len());
+            for c in &cases[range] {
+                let r = c.as_ref().map_err(Clone::clone).and_then(|c| {
+                    let p = design::flutter_point(c, last.as_ref(), coarse_points)?;
+                    if p.anchor.is_some() {
+                        last = p.anchor.clone();
+                    }
+                    Ok((c, p))
+                });
+                done();
+                out.push(r);
+            }
+            out
         })
         .collect()
 }

@@ -211,8 +211,14 @@ pub(crate) enum Command {
         #[arg(long, value_name = "K/N", allow_hyphen_values = true)]
         shard: Option<String>,
         /// Join the JSON of every shard of one sweep (no case file).
-        #[arg(long, value_name = "SHARD.json", num_args = 1.., conflicts_with_all = ["case", "set", "shard", "plot", "method", "theory", "solver", "states", "tracked_modes"])]
+        #[arg(long, value_name = "SHARD.json", num_args = 1.., conflicts_with_all = ["case", "set", "shard", "plot", "method", "theory", "solver", "states", "tracked_modes", "full", "coarse_points"])]
         merge: Vec<PathBuf>,
+        /// Run the full analysis of every value instead of continuing each value's flutter point from the last one (certified by a coarse sweep).
+        #[arg(long)]
+        full: bool,
+        /// Points of the coarse sweep that certifies each continued flutter point as the first.
+        #[arg(long, value_name = "N", default_value_t = aeroflutter::design::COARSE_POINTS, conflicts_with = "full")]
+        coarse_points: usize,
     },
     /// Flutter sensitivities: the derivative of the flutter (and divergence) point with respect to every section property of every segment.
     #[command(

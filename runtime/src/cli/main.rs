@@ -183,12 +183,15 @@ fn run(cli: &Cli) -> Result<(), Error> {
             csv,
             shard,
             merge,
+            full,
+            coarse_points,
         } => sweep_command(
             target,
             analysis,
             plot_path.as_deref(),
             csv.as_deref(),
             shard.as_deref(),
+            (!*full).then_some(*coarse_points),
             merge,
         ),
         Command::Sensitivity {
@@ -429,6 +432,7 @@ fn sweep_command(
     plot_path: Option<&Path>,
     csv: Option<&Path>,
     shard: Option<&str>,
+    continued: Option<usize>,
     merge: &[PathBuf],
 ) -> Result<(), Error> {
     match target.common() {
@@ -437,7 +441,7 @@ fn sweep_command(
             let shard = shard
                 .map(|s| Shard::parse(s).map_err(|m| usage(&common.case, "--shard", m)))
                 .transpose()?;
-            sweep::sweep(&common, analysis, plot_path, csv, shard)
+            sweep::sweep(&common, analysis, (plot_path, csv), shard, continued)
         }
         None => Err(usage(
             Path::new("sweep"),

@@ -77,12 +77,14 @@ fn sweep_overrides(common: &Common) -> Result<(SweptKey, Vec<Override>), Error> 
 /// `aeroflutter sweep`: one flutter analysis per value of a case key. A value
 /// that fails is reported and the others kept; the sweep fails only when
 /// every value does.
+/// `continued`: the coarse sweep's points of a continued sweep
+/// (`parameter_sweep::continue_all`), none for a full analysis of each value.
 pub(crate) fn sweep(
     common: &Common,
     analysis: &MethodArgs,
-    plot_path: Option<&Path>,
-    csv: Option<&Path>,
+    (plot_path, csv): (Option<&Path>, Option<&Path>),
     shard: Option<Shard>,
+    continued: Option<usize>,
 ) -> Result<(), Error> {
     use std::io::IsTerminal;
     let file = &common.case;
@@ -123,11 +125,26 @@ pub(crate) fn sweep(
         b.set_message(format!("sweeping {key}"));
         b
     });
-    let runs = parameter_sweep::analyse_all(&cases, &|| {
+    let tick = || {
         if let Some(b) = &bar {
             b.inc(1);
         }
-    });
+    };
+    let (runs, ways) = match continued {
+        None => (parameter_sweep::analyse_all(&cases, &tick), Vec::new()),
+        Some(points) => {
+            let points = parameter_sweep::continue_all(&cases, points, &tick);
+            let ways = points
+                .iter()
+                .map(|r| r.as_ref().ok().map(|(_, p)| p.obtained.clone()))
+                .collect();
+            let runs = points
+                .into_iter()
+                .map(|r| r.map(|(c, p)| (c, p.analysis)))
+                .collect();
+            (runs, ways)
+        }
+    };
     if let Some(b) = &bar {
         b.finish_and_clear();
     }
@@ -165,8 +182,8 @@ pub(crate) fn sweep(
     for (path, text) in &files {
         write_file(path, text.as_bytes())?;
     }
-    let table = report::study::table(c0, key, name, &values, &runs);
-    let study = StudyDocument::new(key, name, &values, &runs);
+    let table = report::study::continued_table(c0, key, name, &values, &runs, &ways);
+    let study = StudyDocument::new(key, name, &values, &runs).obtained(&ways);
     match shard {
         Some(s) if common.json => {
             let lines = |t: &str| t.lines().map(str::to_string).collect();

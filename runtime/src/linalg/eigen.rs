@@ -88,7 +88,24 @@ fn prepared<T: Scalar>(
 /// (balanced first, see [`balance`]). Complex eigenvalues come in conjugate
 /// pairs, adjacent, with conjugate eigenvectors.
 pub fn eig_real(a: MatRef<'_, f64>) -> Result<Eigen, LinalgError> {
+    count_solve();
     eig_real_impl(a, true)
+}
+
+thread_local! {
+    /// Dense eigen solves of [`eig_real`] and [`eig_complex`] on this thread.
+    static SOLVES: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+}
+
+fn count_solve() {
+    SOLVES.with(|s| s.set(s.get() + 1));
+}
+
+/// The dense eigen solves ([`eig_real`], [`eig_complex`]) this thread has
+/// made so far: what a direct flutter solve spends is the difference
+/// around it (`design`).
+pub fn eigen_solves() -> usize {
+    SOLVES.with(std::cell::Cell::get)
 }
 
 fn eig_real_impl(a: MatRef<'_, f64>, balanced: bool) -> Result<Eigen, LinalgError> {
@@ -233,6 +250,7 @@ fn largest(n: usize, m: impl Fn(usize) -> f64) -> Result<(f64, usize), LinalgErr
 /// Eigenvalues and right eigenvectors of a complex matrix (balanced first,
 /// see [`balance`]).
 pub fn eig_complex(a: MatRef<'_, c64>) -> Result<Eigen, LinalgError> {
+    count_solve();
     eig_complex_impl(a, true)
 }
 

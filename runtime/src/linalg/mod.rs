@@ -31,7 +31,7 @@ mod symmetric;
 pub(crate) mod test_util;
 
 pub use balance::balance;
-pub use eigen::{eig_complex, eig_real};
+pub use eigen::{eig_complex, eig_real, eigen_solves};
 pub use expm::expm;
 pub use generalized::{generalized_eig_complex, generalized_eigenvalues_complex};
 pub use solve::{solve_complex, solve_real};

@@ -1,6 +1,7 @@
 //! The JSON documents of the commands (docs/design.md, "Command line"), as
 //! `Serialize` types: what each key holds is said once, in its type.
 
+use crate::design::Obtained;
 use super::flutter::{display_parameter, display_root_speed, variable_label};
 use super::operating::OperatingDocument;
 use super::verdict::verdict_entry;
@@ -450,6 +451,13 @@ pub struct StudyEntry<'a> {
     pub flutter: Option<Vec<FlutterEntry>>,
     pub divergence: Option<Vec<DivergenceEntry>>,
     pub warnings: &'a [String],
+    /// How a continued sweep obtained the value's flutter point: "certified"
+    /// or "full" (absent in a full sweep).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub obtained: Option<&'static str>,
+    /// Why a continued sweep ran the full analysis (`obtained` = "full").
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fallback: Option<String>,
 }
 
 /// `aeroflutter sweep --json`.
@@ -487,6 +495,8 @@ impl<'a> StudyDocument<'a> {
                             .collect(),
                     ),
                     warnings: &a.warnings,
+                    obtained: None,
+                    fallback: None,
                 },
                 Err(e) => StudyEntry {
                     value: *v,
@@ -494,10 +504,25 @@ impl<'a> StudyDocument<'a> {
                     flutter: None,
                     divergence: None,
                     warnings: &[],
+                    obtained: None,
+                    fallback: None,
                 },
             })
             .collect();
         StudyDocument { key, method, sweep }
+    }
+
+    /// The document of a continued sweep: each value's way (`design`), in order.
+    pub fn obtained(mut self, ways: &[Option<Obtained>]) -> Self {
+        for (entry, way) in self.sweep.iter_mut().zip(ways) {
+            if let Some(way) = way {
+                entry.obtained = Some(way.name());
+                if let Obtained::Full { reason } = way {
+                    entry.fallback = Some(reason.to_string());
+                }
+            }
+        }
+        self
     }
 }
 

@@ -3,6 +3,7 @@
 
 use super::flutter::{display_speed, margin_line, summary, variable_label};
 use crate::case::{Case, SweepVariable};
+use crate::design::Obtained;
 use crate::error::Error;
 use crate::error::InputError;
 use crate::flutter::FlutterAnalysis;
@@ -81,13 +82,31 @@ pub fn plot(
 
 /// A title line and one summary line per value.
 pub fn table(case: &Case, key: &str, method: &str, values: &[f64], runs: &Runs) -> String {
+    continued_table(case, key, method, values, runs, &[])
+}
+
+/// The table of a continued sweep: each value's line ends with how its
+/// flutter point was obtained ("; certified", "; full (why)"), `ways` in
+/// the values' order (none: [`table`]).
+pub fn continued_table(
+    case: &Case,
+    key: &str,
+    method: &str,
+    values: &[f64],
+    runs: &Runs,
+    ways: &[Option<Obtained>],
+) -> String {
     let mut out = format!("{} — {method} over {key}\n", case.title);
-    for (v, r) in values.iter().zip(runs) {
+    for (i, (v, r)) in values.iter().zip(runs).enumerate() {
         match r {
             Ok((c, a)) => {
                 let margin =
                     margin_line(c, a).map_or(String::new(), |m| format!("; flutter margin {m}"));
-                out.push_str(&format!("{key} = {v}: {}{margin}\n", summary(a)));
+                let way = match ways.get(i) {
+                    Some(Some(w)) => format!("; {}", w.describe()),
+                    _ => String::new(),
+                };
+                out.push_str(&format!("{key} = {v}: {}{margin}{way}\n", summary(a)));
             }
             Err(e) => out.push_str(&format!("{key} = {v}: failed: {e}\n")),
         }

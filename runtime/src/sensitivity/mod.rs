@@ -533,6 +533,34 @@ pub fn boundary_point(case: &Case, boundary: Boundary) -> Result<f64, Error> {
     }
 }
 
+/// A flutter point refined by Newton's method on the flutter condition of
+/// the problem's method (as [`analyse`] refines the executor's), with
+/// (dU_F/dθ, dω_F/dθ) of each of the given parameters there.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RefinedPoint {
+    pub speed: f64,
+    pub frequency: f64,
+    pub slopes: Vec<(f64, f64)>,
+}
+
+/// Newton's method on the flutter condition from `guess` (its speed and
+/// frequency), with the exact Jacobian: the refinement of [`analyse`], for
+/// a direct solve of the flutter point (`design`). A method the
+/// sensitivities do not support is refused as [`analyse`] refuses it.
+pub fn refine_point(
+    problem: &FlutterProblem,
+    guess: &FlutterPoint,
+    parameters: &[Parameter],
+) -> Result<RefinedPoint, Error> {
+    let states = supported(problem.model.case, &problem.settings)?;
+    let p = Linearisation::new(problem, &states).point(guess, parameters)?;
+    Ok(RefinedPoint {
+        speed: p.speed,
+        frequency: p.frequency,
+        slopes: p.slopes,
+    })
+}
+
 /// The relative step of the `--check` central differences.
 pub const CHECK_STEP: f64 = 1e-4;
 
