@@ -70,15 +70,6 @@ pub(super) fn clean(a: &FlutterAnalysis, own: &[String]) -> Result<(), String> {
     }
 }
 
-/// The first flutter point of a clean coarse sweep, as a start.
-pub(super) fn clean_first(a: &FlutterAnalysis, own: &[String]) -> Result<FlutterPoint, String> {
-    clean(a, own)?;
-    a.flutter
-        .first()
-        .cloned()
-        .ok_or_else(|| "the coarse sweep has no flutter point".to_string())
-}
-
 /// Checks the refined point against the coarse sweep over [from, just past
 /// it] (`analysis`, of `problem`).
 pub(super) fn check(
@@ -97,12 +88,6 @@ pub(super) fn check(
     if let Err(why) = clean(&analysis, &s.warnings) {
         return Check::Fails(why);
     }
-    if let Some(d) = analysis.divergence.iter().find(|d| d.speed < u) {
-        return Check::Fails(format!(
-            "the coarse sweep finds divergence below it, at {}",
-            problem.schedule.describe(d.speed)
-        ));
-    }
     let Some(first) = analysis.flutter.first().cloned() else {
         return Check::Fails(format!(
             "the coarse sweep sees no crossing at {}",
@@ -114,6 +99,12 @@ pub(super) fn check(
         && (first.frequency - w).abs() <= 1e3 * AGREE * w.abs().max(1e-12);
     if !agrees && first.speed < u {
         return Check::Lower(first);
+    }
+    if let Some(d) = analysis.divergence.iter().find(|d| d.speed < u) {
+        return Check::Fails(format!(
+            "the coarse sweep finds divergence below it, at {}",
+            problem.schedule.describe(d.speed)
+        ));
     }
     if !agrees {
         return Check::Fails(format!(

@@ -125,7 +125,10 @@ pub fn flutter_point(
             let c = coarse(settings.to)?;
             let a = flutter::execute(&c)?;
             sweep_solves += a.trace.solves;
-            certificate::clean_first(&a, &settings.warnings).map_err(Fallback::NoStart)
+            // Only a start: the certificate backs what lies below the point.
+            a.flutter.first().cloned().ok_or_else(|| {
+                Fallback::NoStart("the coarse sweep over the whole sweep has no flutter point".into())
+            })
         }
     };
     let direct = match start {
