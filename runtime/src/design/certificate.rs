@@ -9,7 +9,7 @@
 
 use crate::case::{FlutterSettings, SweepVariable};
 use crate::error::Error;
-use crate::flutter::problem::FlutterProblem;
+use crate::flutter::problem::{FlutterProblem, SolverKind};
 use crate::flutter::{FlutterAnalysis, Verdict};
 use crate::model::Model;
 use crate::sensitivity::RefinedPoint;
@@ -58,13 +58,28 @@ pub fn coarse_problem<'a>(
     FlutterProblem::new(model, s)
 }
 
-/// Why an analysis cannot back its first flutter point, if it cannot:
-/// a verdict other than flutter, or a warning beyond the case's own.
-pub(super) fn clean(a: &FlutterAnalysis, own: &[String]) -> Result<(), String> {
+/// The end of the gap and drift warnings of the executor (`flutter::conclude`).
+const GAP_WARNING: &str = "it is shown as a gap there";
+
+/// Why the coarse sweep cannot back a point at `u` of mode `mode`, if it
+/// cannot: a verdict other than flutter, or a warning beyond the case's own
+/// — except the gaps and drifted roots of another mode that all lie past
+/// `u` on a speed sweep (every root of that mode below `u` was followed;
+/// the k method's gaps are in 1/k, and are all refused).
+fn clean(problem: &FlutterProblem, a: &FlutterAnalysis, u: f64, mode: usize) -> Result<(), String> {
     if a.verdict != Verdict::Flutter {
         return Err(format!("the coarse sweep's verdict is {:?}", a.verdict));
     }
-    match a.warnings.iter().find(|w| !own.contains(w)) {
+    let speeds = problem.solver != SolverKind::K;
+    let past = |m: usize, first: f64| speeds && m != mode && first > u;
+    let gaps_past = a.trace.gaps.iter().all(|g| past(g.mode, g.first))
+        && a.trace.drifts.iter().all(|d| past(d.mode, d.first));
+    let own = &problem.settings.warnings;
+    match a
+        .warnings
+        .iter()
+        .find(|w| !own.contains(w) && !(gaps_past && w.ends_with(GAP_WARNING)))
+    {
         Some(w) => Err(format!("the coarse sweep warns: {w}")),
         None => Ok(()),
     }
@@ -85,15 +100,15 @@ pub(super) fn check(
             problem.schedule.describe(u)
         ));
     }
-    if let Err(why) = clean(&analysis, &s.warnings) {
-        return Check::Fails(why);
-    }
     let Some(first) = analysis.flutter.first().cloned() else {
         return Check::Fails(format!(
             "the coarse sweep sees no crossing at {}",
             problem.schedule.describe(u)
         ));
     };
+    if let Err(why) = clean(problem, &analysis, u, first.mode) {
+        return Check::Fails(why);
+    }
     let w = refined.frequency;
     let agrees = (first.speed - u).abs() <= AGREE * u
         && (first.frequency - w).abs() <= 1e3 * AGREE * w.abs().max(1e-12);

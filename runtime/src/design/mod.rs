@@ -170,14 +170,16 @@ fn direct<'a>(
     parameters: &[Parameter],
     coarse: &dyn Fn(f64) -> Result<FlutterProblem<'a>, Error>,
 ) -> Result<Direct, Error> {
-    let before = linalg::eigen_solves();
-    let spent = || linalg::eigen_solves() - before;
     let mut guess = guess.clone();
-    let mut sweep_solves = 0;
+    let (mut sweep_solves, mut newton_solves) = (0, 0);
     for _ in 0..2 {
-        let refined = match polished(problem, &guess, parameters) {
+        let before = linalg::eigen_solves();
+        let spent = || linalg::eigen_solves() - before;
+        let refined = polished(problem, &guess, parameters);
+        newton_solves += spent();
+        let refined = match refined {
             Ok(r) => r,
-            Err(reason) => return Ok(Err((reason, spent()))),
+            Err(reason) => return Ok(Err((reason, newton_solves))),
         };
         let c = coarse(certificate::end_of(&refined, problem.settings.to))?;
         let analysis = flutter::execute(&c)?;
@@ -189,17 +191,19 @@ fn direct<'a>(
                 return Ok(Ok(DesignPoint {
                     obtained: Obtained::Certified,
                     analysis: *analysis,
-                    newton_solves: spent(),
+                    newton_solves,
                     sweep_solves,
                     anchor,
                 }));
             }
             Check::Lower(lower) => guess = lower,
-            Check::Fails(reason) => return Ok(Err((Fallback::Uncertified(reason), spent()))),
+            Check::Fails(reason) => {
+                return Ok(Err((Fallback::Uncertified(reason), newton_solves)))
+            }
         }
     }
     let why = "the coarse sweep finds a lower first crossing again".to_string();
-    Ok(Err((Fallback::Uncertified(why), spent())))
+    Ok(Err((Fallback::Uncertified(why), newton_solves)))
 }
 
 /// Newton's method from `guess`, then again from its point rounded to eight
