@@ -15,7 +15,9 @@ about a third of the factors lie beyond ±5 %), drawn from one seeded numpy
 Generator; a case
 with one uniform section is first cut into --segments equal segments (default
 4), so that the scatter varies along the span. The polar inertia, chord and
-elastic axis are kept. Every sample is one flutter analysis, a Dask task keyed
+elastic axis are kept. Every sample is one flutter point (continued from the
+nominal one by the exact sensitivities and certified by a coarse sweep,
+``aeroflutter.flutter_point``; with --full a whole flutter analysis), a Dask task keyed
 by its sample index, so sample i depends on the seed and i only — not on
 the number of workers or the order they finish in (and a run of k samples
 repeats the first k of a longer run with the same seed).
@@ -125,9 +127,24 @@ def sample_overrides(
     return samples
 
 
-def boundary(table: dict, overrides: dict, method: str | None) -> float:
-    """The flutter speed of one sample, in the case's unit (NaN: none in the sweep)."""
-    result = aeroflutter.flutter(aeroflutter.load(table, overrides=overrides), method=method)
+#: Each worker's nominal design point, by case and method: the start every
+#: sample of that worker continues from (a DesignPoint does not travel
+#: between processes).
+_NOMINAL: dict[tuple[str, str | None], "aeroflutter.DesignPoint"] = {}
+
+
+def boundary(table: dict, overrides: dict, method: str | None, full: bool = False) -> float:
+    """The flutter speed of one sample, in the case's unit (NaN: none in the
+    sweep): continued from the nominal point and certified
+    (``aeroflutter.flutter_point``), or with ``full`` a full analysis."""
+    case = aeroflutter.load(table, overrides=overrides)
+    if full:
+        result = aeroflutter.flutter(case, method=method)
+    else:
+        key = (json.dumps(table, sort_keys=True), method)
+        if key not in _NOMINAL:
+            _NOMINAL[key] = aeroflutter.flutter_point(aeroflutter.load(table), method=method)
+        result = aeroflutter.flutter_point(case, start=_NOMINAL[key], method=method)
     b = result.boundary
     if b is None:
         return math.nan
@@ -135,12 +152,12 @@ def boundary(table: dict, overrides: dict, method: str | None) -> float:
 
 
 def analyse(
-    index: int, table: dict, overrides: dict, method: str | None
+    index: int, table: dict, overrides: dict, method: str | None, full: bool
 ) -> tuple[int, float, str | None]:
     """One Dask task: sample `index`, its flutter speed, and why it failed
     (a sample whose scattered section is refused), or None."""
     try:
-        return index, boundary(table, overrides, method), None
+        return index, boundary(table, overrides, method, full), None
     except aeroflutter.AeroflutterError as e:
         return index, math.nan, str(e)
 
@@ -153,6 +170,7 @@ def study(
     scatter: float,
     method: str | None,
     segments: int,
+    full: bool = False,
 ) -> dict:
     """Samples the case, runs the analyses on the client's cluster and
     returns the statistics and every sample's flutter speed."""
@@ -161,7 +179,7 @@ def study(
     rng = np.random.default_rng(seed)
     factors = 1.0 + scatter * rng.standard_normal((samples, len(entries), len(PROPERTIES)))
     overrides = sample_overrides(name, entries, factors)
-    nominal = boundary(case, {}, method)
+    nominal = boundary(case, {}, method, full)
     shared = client.scatter(case, broadcast=True)
     start = time.perf_counter()
     futures = client.map(
@@ -170,6 +188,7 @@ def study(
         [shared] * samples,
         overrides,
         [method] * samples,
+        [full] * samples,
         key=[f"flutter-{seed}-{samples}-{i}" for i in range(samples)],
         pure=False,
     )
@@ -291,6 +310,11 @@ def main() -> None:
         "--workers", type=int, default=os.cpu_count() or 1, help="local worker processes"
     )
     parser.add_argument("--scheduler", default=None, help="the address of a Dask scheduler")
+    parser.add_argument(
+        "--full",
+        action="store_true",
+        help="a full analysis per sample instead of the certified point continued from the nominal one",
+    )
     parser.add_argument("--plot", default="monte-carlo.png", help="the histogram")
     parser.add_argument("--json", default=None, help="write the statistics and samples here")
     args = parser.parse_args()
@@ -308,7 +332,14 @@ def main() -> None:
         client = Client(cluster)
     try:
         result = study(
-            client, table, args.samples, args.seed, args.scatter, args.method, args.segments
+            client,
+            table,
+            args.samples,
+            args.seed,
+            args.scatter,
+            args.method,
+            args.segments,
+            args.full,
         )
     finally:
         client.close()

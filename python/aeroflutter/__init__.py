@@ -11,7 +11,9 @@ The Python interface of the aeroflutter library (the same code as the
 
 ``load`` takes a path, TOML text, a dict of the case's tables or a ``Case``;
 ``modes``, ``flutter``, ``fan``, ``sweep`` and ``sensitivity`` run the analyses of the CLI's
-commands with the GIL released. Every result has ``to_dict()``, equal to the
+commands with the GIL released; ``flutter_point(case, start=previous)`` solves
+the first flutter point directly from a previous one, certified by a coarse
+sweep (or by the full analysis, saying so). Every result has ``to_dict()``, equal to the
 CLI's ``--json`` document. Bad input raises ``InputError`` (with ``.file``,
 ``.key``, ``.line``), a failed analysis ``AnalysisError`` (of a kind:
 ``SolveError``, ``SensitivityError``, ``OutputError``). docs/python.md is
@@ -22,6 +24,7 @@ from ._core import (
     AeroflutterError,
     AnalysisError,
     Case,
+    DesignPoint,
     Fan,
     Flutter,
     InputError,
@@ -34,6 +37,7 @@ from ._core import (
     Sweep,
     fan,
     flutter,
+    flutter_point,
     load,
     modes,
     sensitivity,
@@ -44,6 +48,7 @@ __all__ = [
     "AeroflutterError",
     "AnalysisError",
     "Case",
+    "DesignPoint",
     "Fan",
     "Flutter",
     "InputError",
@@ -56,6 +61,7 @@ __all__ = [
     "Sweep",
     "fan",
     "flutter",
+    "flutter_point",
     "load",
     "modes",
     "sensitivity",

@@ -285,6 +285,28 @@ def flutter(
 ) -> Flutter:
     """The flutter analysis of the case."""
 
+class DesignPoint:
+    """A flutter point of a design loop (``flutter_point``); pass it as
+    ``start=`` of the next one of a study."""
+
+    obtained: str
+    fallback: str | None
+    newton_solves: int
+    sweep_solves: int
+    analysis: Flutter
+    @property
+    def boundary(self) -> Point | None: ...
+
+def flutter_point(
+    case: Case,
+    start: DesignPoint | None = None,
+    method: str | None = None,
+    *,
+    coarse_points: int = 16,
+) -> DesignPoint:
+    """The first flutter point by a direct solve from ``start``, certified by a
+    coarse sweep (``obtained == "certified"``), else the full analysis (``"full"``)."""
+
 def fan(case: Case, rpm: Sequence[float] | npt.ArrayLike, count: int = 6) -> Fan:
     """The fan diagram of a rotor case over these rotor speeds (rpm)."""
 

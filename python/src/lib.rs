@@ -188,6 +188,37 @@ fn flutter(
 
 /// The fan (Campbell) diagram of a rotor case: the first `count` modes at
 /// each rotor speed of `rpm` (a sequence, rpm).
+/// The first flutter point by a direct solve (Newton's method on the
+/// flutter condition with its exact Jacobian) from `start`, a previous
+/// `DesignPoint` of a study (its point moved by the exact sensitivities
+/// along the change of the case), or from a coarse sweep; certified the
+/// first by a coarse sweep of `coarse_points` points, else the full analysis.
+#[pyfunction]
+#[pyo3(signature = (case, start = None, method = None, *, coarse_points = 16))]
+fn flutter_point(
+    py: Python<'_>,
+    case: &PyCase,
+    start: Option<&results::DesignPoint>,
+    method: Option<String>,
+    coarse_points: i64,
+) -> PyResult<results::DesignPoint> {
+    let points = positive(case, py, "coarse_points", coarse_points)?;
+    let arguments = MethodArguments {
+        method,
+        theory: None,
+        solver: None,
+        states: None,
+        tracked_modes: None,
+    };
+    let options = method_options(py, case, &arguments)?;
+    let c = case.with_options(py, &options)?;
+    let anchor = start.and_then(|s| s.anchor.clone());
+    let point = py
+        .detach(|| aeroflutter::design::flutter_point(&c, anchor.as_ref(), points))
+        .map_err(|e| case.error(py, e, &options))?;
+    results::DesignPoint::new(py, c, point)
+}
+
 #[pyfunction]
 #[pyo3(signature = (case, rpm, count = 6))]
 fn fan(py: Python<'_>, case: &PyCase, rpm: Vec<f64>, count: i64) -> PyResult<results::Fan> {
@@ -366,6 +397,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(load, m)?)?;
     m.add_function(wrap_pyfunction!(modes, m)?)?;
     m.add_function(wrap_pyfunction!(flutter, m)?)?;
+    m.add_function(wrap_pyfunction!(flutter_point, m)?)?;
     m.add_function(wrap_pyfunction!(fan, m)?)?;
     m.add_function(wrap_pyfunction!(sweep, m)?)?;
     m.add_function(wrap_pyfunction!(sensitivity, m)?)?;
@@ -374,6 +406,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<results::Modes>()?;
     m.add_class::<results::Fan>()?;
     m.add_class::<results::Flutter>()?;
+    m.add_class::<results::DesignPoint>()?;
     m.add_class::<results::Sweep>()?;
     m.add_class::<results::Sensitivity>()?;
     m.add(

@@ -23,7 +23,9 @@ use serde::Serialize;
 use serde_json::Value;
 use std::path::PathBuf;
 
+mod design;
 mod sensitivity;
+pub use design::DesignPoint;
 pub use sensitivity::Sensitivity;
 
 /// A document as the JSON value of `to_dict()` (the CLI's `--json`).

@@ -86,7 +86,9 @@ fn perturbed(nominal: &Case, segment: usize, factors: [f64; 4]) -> Case {
 
 fn property_test(method: Method, cases: u32) {
     let nominal = goland_segments(method);
-    let anchor = solve(&nominal, None).anchor.expect("the nominal point anchors");
+    let anchor = solve(&nominal, None)
+        .anchor
+        .expect("the nominal point anchors");
     let config = ProptestConfig {
         cases,
         failure_persistence: None,
@@ -181,7 +183,9 @@ fn a_method_without_a_direct_solve_runs_in_full() {
 #[test]
 fn two_hundred_samples_equal_their_full_analyses() {
     let nominal = goland_segments(Method::THEODORSEN_K);
-    let anchor = solve(&nominal, None).anchor.expect("the nominal point anchors");
+    let anchor = solve(&nominal, None)
+        .anchor
+        .expect("the nominal point anchors");
     let mut state: u64 = 0x2545_f491_4f6c_dd1d;
     let mut normal = || {
         // Box–Muller on a 64-bit LCG (Knuth's MMIX constants).

@@ -127,7 +127,9 @@ pub fn flutter_point(
             sweep_solves += a.trace.solves;
             // Only a start: the certificate backs what lies below the point.
             a.flutter.first().cloned().ok_or_else(|| {
-                Fallback::NoStart("the coarse sweep over the whole sweep has no flutter point".into())
+                Fallback::NoStart(
+                    "the coarse sweep over the whole sweep has no flutter point".into(),
+                )
             })
         }
     };
@@ -187,7 +189,8 @@ fn direct<'a>(
         match certificate::check(&c, analysis, &refined) {
             Check::Certified(analysis) => {
                 let first = analysis.flutter.first().cloned();
-                let anchor = first.map(|f| Anchor::new(problem.model.case, parameters, &f, &refined));
+                let anchor =
+                    first.map(|f| Anchor::new(problem.model.case, parameters, &f, &refined));
                 return Ok(Ok(DesignPoint {
                     obtained: Obtained::Certified,
                     analysis: *analysis,
@@ -197,9 +200,7 @@ fn direct<'a>(
                 }));
             }
             Check::Lower(lower) => guess = lower,
-            Check::Fails(reason) => {
-                return Ok(Err((Fallback::Uncertified(reason), newton_solves)))
-            }
+            Check::Fails(reason) => return Ok(Err((Fallback::Uncertified(reason), newton_solves))),
         }
     }
     let why = "the coarse sweep finds a lower first crossing again".to_string();

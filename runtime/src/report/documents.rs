@@ -1,12 +1,12 @@
 //! The JSON documents of the commands (docs/design.md, "Command line"), as
 //! `Serialize` types: what each key holds is said once, in its type.
 
-use crate::design::Obtained;
 use super::flutter::{display_parameter, display_root_speed, variable_label};
 use super::operating::OperatingDocument;
 use super::verdict::verdict_entry;
 pub use super::verdict::{UncertaintyEntry, VerdictDocument, VerdictEntry};
 use crate::case::{Case, Kind, SweepVariable};
+use crate::design::Obtained;
 use crate::error::Error;
 use crate::flutter::FlutterAnalysis;
 use crate::model::fan::Fan;
