@@ -78,7 +78,7 @@ fn clean(problem: &FlutterProblem, a: &FlutterAnalysis, u: f64, mode: usize) -> 
     match a
         .warnings
         .iter()
-        .find(|w| !own.contains(w) && !(gaps_past && w.ends_with(GAP_WARNING)))
+        .find(|w| !(own.contains(w) || gaps_past && w.ends_with(GAP_WARNING)))
     {
         Some(w) => Err(format!("the coarse sweep warns: {w}")),
         None => Ok(()),
