@@ -117,7 +117,7 @@ fn no_two_modules_import_each_other() {
 
 /// The stages of `lib.rs` in the order data flows through them: a module
 /// imports only the modules of earlier stages (leaves first).
-const STAGES: [&[&str]; 9] = [
+const STAGES: [&[&str]; 11] = [
     &["linalg", "units"],
     &["error"],
     &["case"],
@@ -125,7 +125,9 @@ const STAGES: [&[&str]; 9] = [
     &["aero"],
     &["solver"],
     &["flutter"],
-    &["parameter_sweep", "sensitivity"],
+    &["sensitivity"],
+    &["design"],
+    &["parameter_sweep"],
     &["report"],
 ];
 
