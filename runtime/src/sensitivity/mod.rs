@@ -534,8 +534,11 @@ pub fn refine_point(
     guess: &FlutterPoint,
     parameters: &[Parameter],
 ) -> Result<RefinedPoint, Error> {
-    let states = supported(problem.model.case, &problem.settings)?;
-    let p = Linearisation::new(problem, &states).point(guess, parameters)?;
+    let case = problem.model.case;
+    supported(case, &problem.settings)?;
+    let p = Linearisation::new(problem)
+        .map_err(|e| refused(case, problem.settings.method, e))?
+        .point(guess, parameters)?;
     Ok(RefinedPoint {
         speed: p.speed,
         frequency: p.frequency,
