@@ -52,7 +52,8 @@ impl DesignPoint {
     /// The flutter boundary: the first flutter point, or None.
     #[getter]
     fn boundary(&self, py: Python<'_>) -> PyResult<Option<Py<PyAny>>> {
-        self.analysis.bind(py).getattr("boundary")?.extract()
+        let b = self.analysis.bind(py).getattr("boundary")?;
+        Ok((!b.is_none()).then(|| b.unbind()))
     }
 
     fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
