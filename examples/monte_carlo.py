@@ -148,7 +148,8 @@ def boundary(table: dict, overrides: dict, method: str | None, full: bool = Fals
     b = result.boundary
     if b is None:
         return math.nan
-    return b.speed_m_s if result.unit == "m/s" else b.rotor_speed_rpm
+    unit = result.unit if full else result.analysis.unit
+    return b.speed_m_s if unit == "m/s" else b.rotor_speed_rpm
 
 
 def analyse(
@@ -179,7 +180,10 @@ def study(
     rng = np.random.default_rng(seed)
     factors = 1.0 + scatter * rng.standard_normal((samples, len(entries), len(PROPERTIES)))
     overrides = sample_overrides(name, entries, factors)
-    nominal = boundary(case, {}, method, full)
+    # The nominal boundary by a full analysis: the reference of the
+    # statistics, and the client's start cache stays empty (a DesignPoint
+    # cannot be pickled to the workers with the task).
+    nominal = boundary(case, {}, method, full=True)
     shared = client.scatter(case, broadcast=True)
     start = time.perf_counter()
     futures = client.map(

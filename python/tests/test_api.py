@@ -183,7 +183,11 @@ def test_modes_equal_the_cli(tmp_path):
 def test_a_sweep_equals_the_cli():
     case = aeroflutter.load(GOLAND)
     study = aeroflutter.sweep(case, "air.density", [0.8, 1.02, 1.225], method="wagner-p")
-    cli = cli_json("sweep", str(GOLAND), "--set", "air.density=0.8,1.02,1.225", "--method", "wagner-p")
+    # aeroflutter.sweep runs one full analysis per value: the CLI's --full
+    # (the CLI's default continues, certified, from value to value).
+    cli = cli_json(
+        "sweep", str(GOLAND), "--set", "air.density=0.8,1.02,1.225", "--method", "wagner-p", "--full"
+    )
     assert study.to_dict() == cli
     assert study.values.shape == study.flutter_speed.shape == (3,)
     assert list(study.flutter_speed) == [v["flutter"][0]["speed_m_s"] for v in cli["sweep"]]
@@ -274,3 +278,30 @@ def test_branch_ends_are_the_json_entries():
     entries = result.to_dict()["branch_ends"]
     assert [((e["between"][0], e["between"][1]), e["frequency_rad_s"], e["damping"], e["appears"]) for e in entries] == result.branch_ends
     assert aeroflutter.flutter(aeroflutter.load(GOLAND)).branch_ends == []
+
+
+def test_a_certified_flutter_point_is_the_full_analysis_first_point():
+    case = aeroflutter.load(GOLAND)
+    full = aeroflutter.flutter(case).boundary
+    point = aeroflutter.flutter_point(case)
+    # The direct solve, backed by the coarse sweep, is the full analysis's
+    # first flutter point (tests/tests/design_loops.rs: 1e-7 relative).
+    assert point.obtained == "certified" and point.fallback is None
+    assert abs(point.boundary.speed_m_s / full.speed_m_s - 1) < 1e-7
+    assert abs(point.boundary.frequency_rad_s / full.frequency_rad_s - 1) < 1e-7
+    assert point.boundary.mode == full.mode
+    assert point.newton_solves > 0 and point.sweep_solves > 0
+    # Continued to thinner air from the last point: the full analysis's again.
+    thin = aeroflutter.load(GOLAND, overrides={"air.density": 1.0})
+    moved = aeroflutter.flutter_point(thin, start=point)
+    assert moved.obtained == "certified"
+    assert abs(moved.boundary.speed_m_s / aeroflutter.flutter(thin).boundary.speed_m_s - 1) < 1e-7
+    assert moved.boundary.speed_m_s > point.boundary.speed_m_s
+
+
+def test_a_point_the_certificate_cannot_back_says_full_and_why():
+    # Structural damping: the sensitivities have no direct solve for it.
+    case = aeroflutter.load(GOLAND, overrides={"structure.damping": 0.02})
+    point = aeroflutter.flutter_point(case)
+    assert point.obtained == "full" and "no direct solve" in point.fallback
+    assert point.boundary.speed_m_s == aeroflutter.flutter(case).boundary.speed_m_s

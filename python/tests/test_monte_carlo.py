@@ -78,7 +78,11 @@ def test_without_scatter_every_sample_is_the_uniform_wing(tmp_path):
     flat = run(tmp_path, "flat", "--samples", "4", "--scatter", "0", "--workers", "1")
     uncut = aeroflutter.flutter(aeroflutter.load(CASES / "goland.toml")).boundary.speed_m_s
     assert flat["nominal"] == pytest.approx(uncut, rel=1e-9)
-    assert flat["speeds"] == [flat["nominal"]] * 4
+    # Every sample is the same certified direct solve; the nominal is the full
+    # analysis's refined crossing, equal to it to round-off (1e-9 here; the
+    # design loops' tests hold the two to 1e-7).
+    assert len(set(flat["speeds"])) == 1
+    assert flat["speeds"][0] == pytest.approx(flat["nominal"], rel=1e-9)
 
 
 def load_example():

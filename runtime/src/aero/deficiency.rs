@@ -278,19 +278,6 @@ mod tests {
         (1.0 - dv / (omega * r), inflow(theta) / (omega * radius))
     }
 
-    fn section(chord: f64) -> Section {
-        Section {
-            mass_per_length: 1.0,
-            chord,
-            cg_offset: 0.0,
-            polar_inertia: 1.0,
-            ei: 1.0,
-            gj: 1.0,
-            elastic_axis: 0.0,
-            k_bt: 0.0,
-        }
-    }
-
     /// Loewy's static limit (eq. W-1), as the divergence scan evaluates it
     /// (ω = 0, m = ω/(QΩ) or held at an integer), against momentum theory's
     /// quasi-steady deficiency at the same disk inflow, in hover and climb:
@@ -322,11 +309,11 @@ mod tests {
                                 blades,
                                 frequency_ratio,
                             };
-                            let given = d.at(0.0, omega).eval(0.0, &section(chord)).re;
+                            let given = d.at(0.0, omega).eval(0.0, &Section::unit(chord)).re;
                             let local = d
                                 .at(0.0, omega)
                                 .with_inflow(lambda, free_stream)
-                                .eval(0.0, &section(chord))
+                                .eval(0.0, &Section::unit(chord))
                                 .re;
                             assert!((local - c_momentum).abs() < 1e-8, "{local} vs {c_momentum}");
                             if climb_share == 0.0 {
@@ -343,7 +330,7 @@ mod tests {
                                 blades,
                                 frequency_ratio: Some(0.25),
                             };
-                            let off = off.at(0.0, omega).eval(0.0, &section(chord));
+                            let off = off.at(0.0, omega).eval(0.0, &Section::unit(chord));
                             assert_eq!(off, c64::new(1.0, 0.0), "m off the integers");
                             let h = Deficiency::wake_spacing(lambda, radius, 0.5 * chord, blades);
                             let disk = super::loewy::loewy(0.0, h, 0.0).re;
@@ -368,11 +355,11 @@ mod tests {
         };
         let s = d.at(0.0, 20.0);
         let db = 1e-6;
-        let fd = (s.eval(0.0, &section(0.4 + 2.0 * db)).re
-            - s.eval(0.0, &section(0.4 - 2.0 * db)).re)
+        let fd = (s.eval(0.0, &Section::unit(0.4 + 2.0 * db)).re
+            - s.eval(0.0, &Section::unit(0.4 - 2.0 * db)).re)
             / (2.0 * db);
-        let slope = s.increment(0.0, &section(0.4), 0.3, 1.0, 0.7).re;
+        let slope = s.increment(0.0, &Section::unit(0.4), 0.3, 1.0, 0.7).re;
         assert!((slope - fd).abs() < 1e-6 * fd.abs(), "{slope} vs {fd}");
-        assert_eq!(s.increment(0.0, &section(0.4), 1.0, 0.0, 1.0).re, 0.0);
+        assert_eq!(s.increment(0.0, &Section::unit(0.4), 1.0, 0.0, 1.0).re, 0.0);
     }
 }

@@ -121,3 +121,39 @@ impl Span {
         out
     }
 }
+
+/// Test fixtures: a unit section and a span of one segment, shared by the
+/// unit tests so that a new section property is added to one literal.
+#[cfg(test)]
+impl Section {
+    /// Every property 1 but the chord, no offsets, no coupling.
+    pub(crate) fn unit(chord: f64) -> Section {
+        Section {
+            mass_per_length: 1.0,
+            chord,
+            cg_offset: 0.0,
+            polar_inertia: 1.0,
+            ei: 1.0,
+            gj: 1.0,
+            k_bt: 0.0,
+            elastic_axis: 0.0,
+        }
+    }
+}
+
+#[cfg(test)]
+impl Span {
+    /// One segment of `section` from `root` to `tip`.
+    pub(crate) fn uniform(root: f64, tip: f64, section: Section) -> Span {
+        Span {
+            root,
+            tip,
+            segments: vec![Segment {
+                from: root,
+                to: tip,
+                section,
+            }],
+            layout: Layout::Uniform,
+        }
+    }
+}

@@ -178,16 +178,7 @@ mod tests {
     use crate::case::section::{Layout, Section, Segment};
 
     fn span(cuts: &[f64]) -> Span {
-        let section = Section {
-            mass_per_length: 1.0,
-            chord: 1.0,
-            cg_offset: 0.0,
-            polar_inertia: 1.0,
-            ei: 1.0,
-            gj: 1.0,
-            k_bt: 0.0,
-            elastic_axis: 0.0,
-        };
+        let section = Section::unit(1.0);
         Span {
             root: cuts[0],
             tip: cuts[cuts.len() - 1],

@@ -80,29 +80,10 @@ impl Operating {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::case::section::{Layout, Section, Segment};
+    use crate::case::section::Section;
 
     fn span(root: f64, tip: f64) -> Span {
-        let section = Section {
-            mass_per_length: 1.0,
-            chord: 1.0,
-            cg_offset: 0.0,
-            polar_inertia: 1.0,
-            ei: 1.0,
-            gj: 1.0,
-            k_bt: 0.0,
-            elastic_axis: 0.0,
-        };
-        Span {
-            root,
-            tip,
-            segments: vec![Segment {
-                from: root,
-                to: tip,
-                section,
-            }],
-            layout: Layout::Uniform,
-        }
+        Span::uniform(root, tip, Section::unit(1.0))
     }
 
     /// U(x) at the ends of the span is U(r_root) and U(R); a wing's is uniform.

@@ -4,31 +4,12 @@
 //! bracketed root.
 
 use super::*;
-use crate::case::section::{Layout, Section, Segment};
+use crate::case::section::Section;
 use proptest::prelude::*;
 
 /// A blade of constant chord c from r = root to R.
 fn span(root: f64, radius: f64, chord: f64) -> Span {
-    let section = Section {
-        mass_per_length: 1.0,
-        chord,
-        cg_offset: 0.0,
-        polar_inertia: 1.0,
-        ei: 1.0,
-        gj: 1.0,
-        k_bt: 0.0,
-        elastic_axis: 0.0,
-    };
-    Span {
-        root,
-        tip: radius,
-        segments: vec![Segment {
-            from: root,
-            to: radius,
-            section,
-        }],
-        layout: Layout::Uniform,
-    }
+    Span::uniform(root, radius, Section::unit(chord))
 }
 
 fn helicopter(collective_deg: f64, twist_deg: f64, climb_speed: f64) -> RotorOperating {
