@@ -6,7 +6,7 @@ use super::{
 };
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::evd::{evd_cplx, evd_real, evd_scratch, ComputeEigenvectors};
-use faer::{c64, Mat, MatRef, Par};
+use faer::{c64, Mat, MatMut, MatRef, Par};
 
 /// Checks the eigenpairs of the balanced matrix `b` and maps the vectors back.
 fn finish_eigen(
@@ -256,28 +256,43 @@ pub fn eig_complex(a: MatRef<'_, c64>) -> Result<Eigen, LinalgError> {
 
 fn eig_complex_impl(a: MatRef<'_, c64>, balanced: bool) -> Result<Eigen, LinalgError> {
     let (n, b, scale) = prepared(a, balanced)?;
-    let mut s = faer::diag::Diag::<c64>::zeros(n);
     let mut u = Mat::<c64>::zeros(n, n);
+    let values = complex_evd(b.as_ref(), Some(u.as_mut()))?;
+    finish_eigen(b.as_ref(), values, u, &scale)
+}
+
+/// faer's complex Hessenberg QR of `b`: its eigenvalues, and its right
+/// eigenvectors into `vectors` where given.
+fn complex_evd(
+    b: MatRef<'_, c64>,
+    vectors: Option<MatMut<'_, c64>>,
+) -> Result<Vec<c64>, LinalgError> {
+    let n = b.nrows();
+    let mut s = faer::diag::Diag::<c64>::zeros(n);
+    let right = if vectors.is_some() {
+        ComputeEigenvectors::Yes
+    } else {
+        ComputeEigenvectors::No
+    };
     let req = evd_scratch::<c64>(
         n,
         ComputeEigenvectors::No,
-        ComputeEigenvectors::Yes,
+        right,
         Par::Seq,
         Default::default(),
     );
     let mut mem = MemBuffer::new(req);
     evd_cplx(
-        b.as_ref(),
+        b,
         s.as_mut(),
         None,
-        Some(u.as_mut()),
+        vectors,
         Par::Seq,
         MemStack::new(&mut mem),
         Default::default(),
     )
     .map_err(|_| LinalgError::NoConvergence)?;
-    let values = (0..n).map(|i| s[i]).collect();
-    finish_eigen(b.as_ref(), values, u, &scale)
+    Ok((0..n).map(|i| s[i]).collect())
 }
 
 /// The eigenvalues alone of a complex matrix, balanced first (see
@@ -286,27 +301,8 @@ fn eig_complex_impl(a: MatRef<'_, c64>, balanced: bool) -> Result<Eigen, LinalgE
 /// work). Without eigenvectors no residual checks them: a caller that needs
 /// the check solves again with them.
 pub fn eigenvalues_complex(a: MatRef<'_, c64>) -> Result<Vec<c64>, LinalgError> {
-    let (n, b, _) = prepared(a, true)?;
-    let mut s = faer::diag::Diag::<c64>::zeros(n);
-    let req = evd_scratch::<c64>(
-        n,
-        ComputeEigenvectors::No,
-        ComputeEigenvectors::No,
-        Par::Seq,
-        Default::default(),
-    );
-    let mut mem = MemBuffer::new(req);
-    evd_cplx(
-        b.as_ref(),
-        s.as_mut(),
-        None,
-        None,
-        Par::Seq,
-        MemStack::new(&mut mem),
-        Default::default(),
-    )
-    .map_err(|_| LinalgError::NoConvergence)?;
-    let values: Vec<c64> = (0..n).map(|i| s[i]).collect();
+    let (_, b, _) = prepared(a, true)?;
+    let values = complex_evd(b.as_ref(), None)?;
     if !values.iter().all(|v| v.finite()) {
         return Err(LinalgError::NonFinite);
     }
